@@ -1,0 +1,468 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{163f9c20-a0fa-b6a7-51d0-069932fe61d4}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="HyperSpin" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="km" factor="0.001"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/s" factor="0.001"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal, with the reason"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
+    <Category name="logEvents" description="Events: ground impact, tumbling onset, initialization"/>
+    <Category name="logVerbose" description="Details of the FMI calls (experiment setup, state save/restore)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="vehicle.mass" valueReference="1" description="Vehicle mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.0" start="2000.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="vehicle.diameter" valueReference="2" description="Base (cylinder) diameter d; aerodynamic reference length, reference area pi d^2/4. Default 0.65 m: the thesis does not state it; its C_A ~ 0.17 and 65% velocity retention imply 0.63-0.71 m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.65"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="vehicle.length_to_diameter" valueReference="3" description="Body length over diameter L/d" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="vehicle.nose_radius_ratio" valueReference="4" description="Nose radius over base radius r_n/r_b (thesis d_n/d)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.999" start="0.13"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="vehicle.cone_half_angle" valueReference="5" description="Half-angle of the nose cone (tangent to the spherical cap)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.001" max="1.5697963267948967" start="0.17453292519943295"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="vehicle.cg_to_length" valueReference="6" description="Centre of gravity behind the nose tip, as a fraction of the length x_cg/L" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.001" max="0.999" start="0.7"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="vehicle.inertia_from_shape" valueReference="0" description="True: inertias of a homogeneous body of the given shape and mass about its own centroid (thesis reading); false: vehicle.inertia_x/y/z" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="vehicle.inertia_x" valueReference="7" description="Principal (roll) inertia I_x, used when vehicle.inertia_from_shape is false" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="100.9"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="vehicle.inertia_y" valueReference="8" description="Principal inertia I_y about the body y axis, used when vehicle.inertia_from_shape is false" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="5231.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="vehicle.inertia_z" valueReference="9" description="Principal inertia I_z about the body z axis, used when vehicle.inertia_from_shape is false" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="5231.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="initial.altitude" valueReference="10" description="Initial altitude above the reference surface (WGS-84 ellipsoid or sphere)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="2000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="initial.latitude" valueReference="11" description="Initial latitude (geodetic on WGS-84, geocentric on the sphere)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="initial.longitude" valueReference="12" description="Initial longitude, east positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="initial.speed" valueReference="13" description="Initial speed relative to the Earth" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" max="30000.0" start="10000.0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="initial.flight_path_angle" valueReference="14" description="Initial flight-path angle of the Earth-relative velocity above the local horizontal" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="initial.heading" valueReference="15" description="Initial heading of the Earth-relative velocity, clockwise from north (pi/2 = east)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="initial.angle_of_attack" valueReference="16" description="Initial angle of attack alpha = atan(w/u) of the Earth-relative velocity in body axes (used when initial.attitude_from_velocity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.017453292519943295"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="initial.sideslip" valueReference="17" description="Initial sideslip beta = asin(v/V) (used when initial.attitude_from_velocity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="initial.roll_rate" valueReference="18" description="Initial body rate p about x, relative to inertial space, body axes. Default 17000 rad/s: the spin the thesis finds necessary for S_g = 1 (Ch. 7.1.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="-100000.0" max="100000.0" start="17000.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="initial.pitch_rate" valueReference="19" description="Initial body rate q about y, relative to inertial space, body axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="-100000.0" max="100000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="initial.yaw_rate" valueReference="20" description="Initial body rate r about z, relative to inertial space, body axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="-100000.0" max="100000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="initial.attitude_from_velocity" valueReference="1" description="True: attitude from flight-path angle, heading, alpha, beta and the bank angle initial.phi; false: from initial.phi/theta/psi" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="initial.phi" valueReference="21" description="Initial roll Euler angle relative to local NED (3-2-1); when initial.attitude_from_velocity it is the bank angle of the wind axes about the velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="initial.theta" valueReference="22" description="Initial pitch Euler angle relative to local NED (used when initial.attitude_from_velocity is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="initial.psi" valueReference="23" description="Initial yaw Euler angle relative to local NED (used when initial.attitude_from_velocity is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="environment.atmosphere" valueReference="0" description="Atmosphere model" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="environment.earth" valueReference="1" description="Earth model" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="environment.gravity" valueReference="2" description="Gravitation on (true) or off" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="environment.exponential.sea_level_density" valueReference="24" description="Sea-level density rho_0 of the exponential atmosphere (thesis A.13)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0.0" start="1.225"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="environment.exponential.scale_height" valueReference="25" description="Scale height H = 1/beta of the exponential atmosphere (thesis A.13); 7160 m is the 0-30 km secant of US76" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="7160.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="aero.model" valueReference="2" description="Aerodynamic model" causality="parameter" variability="tunable" initial="exact">
+      <Integer min="0" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="aero.coeff.cd0" valueReference="26" description="Zero-yaw drag coefficient C_D0 (reference area pi d^2/4)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="0.17"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="aero.coeff.cd_alpha2" valueReference="27" description="Yaw-drag coefficient C_D,delta2 (C_D = C_D0 + C_D,delta2 sin^2 alpha_t)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="aero.coeff.cl_alpha" valueReference="28" description="Lift-force slope C_L,alpha per rad" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="1.6"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="aero.coeff.cm_alpha" valueReference="29" description="Overturning-moment slope C_M,alpha per rad about the cg (positive: statically unstable); reference length d" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="9.5"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="aero.coeff.cm_damping" valueReference="30" description="Pitch-damping sum C_Mq + C_M,alphadot (rates normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="-45.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="aero.coeff.cn_p_alpha" valueReference="31" description="Magnus-force coefficient C_Np,alpha (spin normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="aero.coeff.cm_p_alpha" valueReference="32" description="Magnus-moment coefficient C_Mp,alpha (spin normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="aero.coeff.cl_p" valueReference="33" description="Roll-damping coefficient C_lp (spin normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="solver.method" valueReference="3" description="Integration method" causality="parameter" variability="tunable" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="solver.relative_tolerance" valueReference="34" description="Relative tolerance of the adaptive solver (absolute scales: 1 m, 1 m/s, 1 rad/s, 1 rad times this)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="1E-14" max="0.01" start="1E-9"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="solver.max_step" valueReference="35" description="Maximum step of the adaptive solver; the fixed step of RK4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="1E-9" max="1000.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="analysis.tumble_threshold" valueReference="36" description="status.tumbling latches true once the total angle of attack exceeds this" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="1E-6" max="3.141592653589793" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="wind.north" valueReference="37" description="Wind velocity relative to the Earth, north component (NED)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="wind.east" valueReference="38" description="Wind velocity relative to the Earth, east component (NED)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="wind.down" valueReference="39" description="Wind velocity relative to the Earth, down component (NED)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="control.force_x" valueReference="40" description="External control force, body x axis (through the cg)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="control.force_y" valueReference="41" description="External control force, body y axis (through the cg)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="control.force_z" valueReference="42" description="External control force, body z axis (through the cg)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="control.moment_x" valueReference="43" description="External control moment about the cg, body x axis" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="control.moment_y" valueReference="44" description="External control moment about the cg, body y axis" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="control.moment_z" valueReference="45" description="External control moment about the cg, body z axis" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="position.altitude" valueReference="46" description="Altitude above the reference surface (WGS-84 ellipsoid or sphere)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="position.latitude" valueReference="47" description="Latitude (geodetic on WGS-84, geocentric on the sphere)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="position.longitude" valueReference="48" description="Longitude, east positive" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="velocity.airspeed" valueReference="49" description="Speed relative to the air" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="velocity.mach" valueReference="50" description="Mach number (airspeed over local speed of sound)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="velocity.dynamic_pressure" valueReference="51" description="Dynamic pressure 0.5 rho V^2 (air-relative)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="velocity.flight_path_angle" valueReference="52" description="Flight-path angle of the Earth-relative velocity above the local horizontal" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="velocity.heading" valueReference="53" description="Heading of the Earth-relative velocity, clockwise from north" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="velocity.north" valueReference="54" description="Earth-relative velocity, north (NED)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="velocity.east" valueReference="55" description="Earth-relative velocity, east (NED)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="velocity.down" valueReference="56" description="Earth-relative velocity, down (NED)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="attitude.phi" valueReference="57" description="Roll Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="attitude.theta" valueReference="58" description="Pitch Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="attitude.psi" valueReference="59" description="Yaw Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="attitude.alpha" valueReference="60" description="Angle of attack atan2(w, u) of the air-relative velocity in body axes" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="attitude.beta" valueReference="61" description="Sideslip asin(v/V) of the air-relative velocity in body axes" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="attitude.alpha_total" valueReference="62" description="Total angle of attack between the body axis and the air-relative velocity" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="rates.p" valueReference="63" description="Body rate about x, relative to inertial space, body axes" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="rates.q" valueReference="64" description="Body rate about y, relative to inertial space, body axes" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="rates.r" valueReference="65" description="Body rate about z, relative to inertial space, body axes" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="atmosphere.density" valueReference="66" description="Free-stream air density" causality="output" variability="continuous">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="atmosphere.temperature" valueReference="67" description="Free-stream air temperature" causality="output" variability="continuous">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="atmosphere.pressure" valueReference="68" description="Free-stream static pressure" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="atmosphere.speed_of_sound" valueReference="69" description="Free-stream speed of sound" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="aero.force_x" valueReference="70" description="Aerodynamic force, body x axis" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="aero.force_y" valueReference="71" description="Aerodynamic force, body y axis" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="aero.force_z" valueReference="72" description="Aerodynamic force, body z axis" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="aero.moment_x" valueReference="73" description="Aerodynamic moment about the cg, body x axis" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="aero.moment_y" valueReference="74" description="Aerodynamic moment about the cg, body y axis" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="aero.moment_z" valueReference="75" description="Aerodynamic moment about the cg, body z axis" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="status.impact" valueReference="3" description="True once the vehicle has reached the ground (altitude 0); the step that hits it ends there with fmi2Discard" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="status.tumbling" valueReference="4" description="True once the total angle of attack has exceeded analysis.tumble_threshold (latched)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

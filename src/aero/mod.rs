@@ -1,0 +1,217 @@
+//! Aerodynamic models.
+//!
+//! Every model implements [`AeroModel`]: given the air-relative velocity of the centre of mass and
+//! the body angular velocity, both resolved in a frame whose x axis is the body symmetry axis
+//! (body axes, or the non-rolling frame of [`crate::dynamics`]), it returns the aerodynamic force
+//! and the moment about the centre of gravity in the same frame. The models here are
+//! axisymmetric, so they are invariant to the roll angle of that frame.
+//!
+//! Conventions: x forward along the symmetry axis (towards the nose), reference area
+//! S = π d²/4, reference length d, angular rates non-dimensionalised with d/V (McCoy, *Modern
+//! Exterior Ballistics*, 1999; the thesis's App. B uses q d/U and its Eq. 6.2.1 needs q d/(2V): the
+//! conversion is explicit where those appear).
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// Flow state seen by an aerodynamic model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AeroInput {
+    /// Velocity of the centre of mass relative to the air, in the x-axial frame (m/s).
+    pub velocity_air_m_s: Vector3<f64>,
+    /// Body angular velocity relative to inertial space, in the same frame (rad/s).
+    pub angular_velocity_rad_s: Vector3<f64>,
+    /// Free-stream density, kg/m³.
+    pub density_kg_m3: f64,
+    /// Free-stream speed of sound, m/s.
+    pub speed_of_sound_m_s: f64,
+}
+
+/// Aerodynamic force (N) and moment about the centre of gravity (N·m), in the frame of the input.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AeroLoads {
+    pub force_n: Vector3<f64>,
+    pub moment_nm: Vector3<f64>,
+}
+
+/// An aerodynamic model: flow state in, loads out.
+pub trait AeroModel {
+    /// Loads for the given flow state. Must be finite for finite inputs, including V = 0.
+    fn loads(&self, input: &AeroInput) -> AeroLoads;
+}
+
+/// No aerodynamics (vacuum): zero loads.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Vacuum;
+
+impl AeroModel for Vacuum {
+    fn loads(&self, _input: &AeroInput) -> AeroLoads {
+        AeroLoads::default()
+    }
+}
+
+/// Linear-theory coefficients of a symmetric projectile (McCoy ch. 10 naming and signs).
+///
+/// Reference area π d²/4, reference length d, rates normalised by d/V.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LinearCoefficients {
+    /// Zero-yaw drag coefficient C_D0.
+    pub cd0: f64,
+    /// Yaw-drag coefficient C_Dδ², with δ = sin(α_t) the total yaw.
+    pub cd_alpha2: f64,
+    /// Lift-force slope C_Lα (per rad).
+    pub cl_alpha: f64,
+    /// Overturning-moment slope C_Mα (per rad); positive is statically unstable.
+    pub cm_alpha: f64,
+    /// Pitch-damping sum C_Mq + C_Mα̇ (per rad, rate normalised by d/V).
+    pub cm_damping: f64,
+    /// Magnus-force coefficient C_Npα.
+    pub cn_p_alpha: f64,
+    /// Magnus-moment coefficient C_Mpα.
+    pub cm_p_alpha: f64,
+    /// Roll-damping coefficient C_lp (rate normalised by d/V).
+    pub cl_p: f64,
+}
+
+/// Constant-coefficient linear-theory model (aero.model = 1).
+///
+/// With x̂ the body axis, v̂ the air-relative velocity direction, p = ω·x̂, ω_⊥ = ω − p x̂ and
+/// q∞ = ½ρV² (validation-references §2, McCoy eq. 9.x vector forms):
+/// ```text
+/// F_drag   = −q∞ S C_D v̂,                C_D = C_D0 + C_Dδ² δ²,  δ = |v̂ × x̂|
+/// F_lift   = +q∞ S C_Lα [x̂ − (x̂·v̂) v̂]
+/// F_Magnus = +q∞ S (p d/V) C_Npα (v̂ × x̂)
+/// M_ot     = +q∞ S d C_Mα (v̂ × x̂)
+/// M_damp   = +q∞ S d (d/V) (C_Mq + C_Mα̇) ω_⊥
+/// M_Magnus = +q∞ S d (p d/V) C_Mpα [v̂ − (v̂·x̂) x̂]
+/// L_roll   = +q∞ S d (d/V) C_lp p x̂
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CoefficientModel {
+    pub coefficients: LinearCoefficients,
+    /// Reference length d (m); the reference area is π d²/4.
+    pub reference_length_m: f64,
+}
+
+impl AeroModel for CoefficientModel {
+    fn loads(&self, input: &AeroInput) -> AeroLoads {
+        let c = &self.coefficients;
+        let v = input.velocity_air_m_s;
+        let speed = v.norm();
+        if speed <= 0.0 || input.density_kg_m3 <= 0.0 {
+            return AeroLoads::default();
+        }
+        let d = self.reference_length_m;
+        let s_ref = 0.25 * std::f64::consts::PI * d * d;
+        let qbar_s = 0.5 * input.density_kg_m3 * speed * speed * s_ref;
+        let vh = v / speed;
+        let xh = Vector3::x();
+        let w = input.angular_velocity_rad_s;
+        let p = w.x;
+        let w_perp = Vector3::new(0.0, w.y, w.z);
+        let cos_a = vh.x;
+        let vxx = vh.cross(&xh);
+        let delta2 = vxx.norm_squared();
+        let cd = c.cd0 + c.cd_alpha2 * delta2;
+        let pd_v = p * d / speed;
+
+        let lift_dir = xh - vh * cos_a;
+        let force = qbar_s * (-cd * vh + c.cl_alpha * lift_dir + pd_v * c.cn_p_alpha * vxx);
+
+        let magnus_dir = vh - xh * cos_a;
+        let moment = qbar_s
+            * d
+            * (c.cm_alpha * vxx
+                + (d / speed) * c.cm_damping * w_perp
+                + pd_v * c.cm_p_alpha * magnus_dir
+                + Vector3::new((d / speed) * c.cl_p * p, 0.0, 0.0));
+        AeroLoads {
+            force_n: force,
+            moment_nm: moment,
+        }
+    }
+}
+
+/// The aerodynamic model selected for a run (the `aero.model` enumeration).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum AeroChoice {
+    /// 0: vacuum.
+    None(Vacuum),
+    /// 1: constant linear-theory coefficients.
+    Coefficients(CoefficientModel),
+}
+
+impl AeroModel for AeroChoice {
+    #[inline]
+    fn loads(&self, input: &AeroInput) -> AeroLoads {
+        match self {
+            AeroChoice::None(m) => m.loads(input),
+            AeroChoice::Coefficients(m) => m.loads(input),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn model() -> CoefficientModel {
+        CoefficientModel {
+            coefficients: LinearCoefficients {
+                cd0: 0.3,
+                cd_alpha2: 2.0,
+                cl_alpha: 2.5,
+                cm_alpha: 3.0,
+                cm_damping: -8.0,
+                cn_p_alpha: 0.1,
+                cm_p_alpha: -0.2,
+                cl_p: -0.01,
+            },
+            reference_length_m: 0.1,
+        }
+    }
+
+    fn input(alpha: f64, w: Vector3<f64>) -> AeroInput {
+        AeroInput {
+            velocity_air_m_s: 100.0 * Vector3::new(alpha.cos(), 0.0, alpha.sin()),
+            angular_velocity_rad_s: w,
+            density_kg_m3: 1.2,
+            speed_of_sound_m_s: 340.0,
+        }
+    }
+
+    #[test]
+    fn zero_yaw_gives_pure_drag() {
+        let l = model().loads(&input(0.0, Vector3::zeros()));
+        let qs = 0.5 * 1.2 * 1e4 * 0.25 * std::f64::consts::PI * 0.01;
+        assert_relative_eq!(l.force_n.x, -0.3 * qs, max_relative = 1e-14);
+        assert_eq!(l.force_n.y, 0.0);
+        assert_eq!(l.moment_nm.norm(), 0.0);
+    }
+
+    #[test]
+    fn positive_cm_alpha_is_nose_up_divergent() {
+        // Body-axis convention: air velocity w > 0 means α > 0 (nose above the velocity).
+        // C_Mα > 0 (statically unstable) must then give a positive (nose-up) pitching moment.
+        let l = model().loads(&input(0.05, Vector3::zeros()));
+        assert!(l.moment_nm.y > 0.0, "{:?}", l.moment_nm);
+        // Lift opposes the air-relative w component (normal force towards −z, "up").
+        assert!(l.force_n.z < 0.0);
+    }
+
+    #[test]
+    fn damping_opposes_rate_and_roll_damping_opposes_spin() {
+        let l = model().loads(&input(0.0, Vector3::new(100.0, 1.0, 0.0)));
+        assert!(l.moment_nm.y < 0.0);
+        assert!(l.moment_nm.x < 0.0);
+    }
+
+    #[test]
+    fn zero_speed_is_finite() {
+        let mut i = input(0.0, Vector3::new(1.0, 2.0, 3.0));
+        i.velocity_air_m_s = Vector3::zeros();
+        let l = model().loads(&i);
+        assert_eq!(l, AeroLoads::default());
+    }
+}

@@ -1,0 +1,223 @@
+//! Rigid-body equations of motion over a rotating Earth.
+//!
+//! # Frames
+//! * **I** — Earth-centred inertial. Coincides with ECEF at t = 0; the Earth turns about +z at
+//!   ω_E, so ECEF = R_z(−ω_E t)·I.
+//! * **E** — Earth-centred, Earth-fixed (x to latitude 0/longitude 0, z to the north pole).
+//! * **N** — local North-East-Down at the vehicle (geodetic on WGS-84).
+//! * **B** — body axes: x forward along the symmetry axis, y to starboard, z down; principal axes.
+//! * **F** — the integration frame. For a body with I_y ≠ I_z it is **B**. For an axisymmetric body
+//!   (I_y = I_z) it is the *non-rolling* frame of McCoy/Murphy: its x axis is the body axis, but it
+//!   does not share the spin: its angular velocity is ω − (ω·x̂)x̂. The body is then at the spin angle
+//!   φ_s about x from F. Nothing in the right-hand side then oscillates at the spin rate, so the
+//!   step size is set by the nutation/precession and the trajectory, not by p (10³–3·10⁴ rad/s).
+//!
+//! # State vector (14 components, SI)
+//! `[r_I (m, 3), v_I (m/s, 3), q_IF (unit quaternion F→I, scalar first, 4), ω_F (rad/s, 3), φ_s (rad)]`
+//! where v_I is the inertial velocity, ω_F the body angular velocity relative to inertial space
+//! resolved in F, and φ_s the body's roll angle relative to F (always 0 when F = B).
+//!
+//! # Equations
+//! Translational: `dv_I/dt = g(r) + (F_aero + F_control)/m` (Newton in the inertial frame). Expanded in
+//! body axes with the Earth's rate this is the thesis's Appendix A (A.2–A.8, with the Coriolis and
+//! curvature terms of its §3.1); integrating in I removes the gimbal-lock singularity of A.8 and the
+//! approximations of a spherical Earth frame.
+//! Rotational (Euler, in F): `I ω̇ = M − Ω_F × (I ω)`, with Ω_F = ω (F = B; thesis A.5 generalised to
+//! I_y ≠ I_z) or Ω_F = (0, ω_y, ω_z) (non-rolling). Kinematics: `q̇ = ½ q ⊗ (0, Ω_F)`, `φ̇_s = ω_x − Ω_F,x`.
+//! The quaternion's norm is not forced inside a step: the right-hand side normalises it before use,
+//! and outputs use the normalised value.
+
+use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::aero::{AeroChoice, AeroInput, AeroLoads, AeroModel};
+use crate::environment::{Atmosphere, AtmosphereModel, AtmosphereSample, EarthModel, Geodetic};
+use crate::integrator::OdeSystem;
+
+/// Dimension of the state vector.
+pub const STATE_DIM: usize = 14;
+/// The state vector.
+pub type StateVector = SVector<f64, STATE_DIM>;
+
+/// Index of the first component of each block in [`StateVector`].
+pub mod idx {
+    pub const POS: usize = 0;
+    pub const VEL: usize = 3;
+    pub const QUAT: usize = 6;
+    pub const OMEGA: usize = 10;
+    pub const SPIN: usize = 13;
+}
+
+/// Which integration frame F is used for the attitude.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum AttitudeFrame {
+    /// F = body axes (needed when I_y ≠ I_z).
+    Body,
+    /// F = non-rolling frame (axisymmetric bodies).
+    NonRolling,
+}
+
+/// Inputs held constant over a communication step (zero-order hold).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct ExternalInputs {
+    /// Wind velocity relative to the Earth, NED, m/s.
+    pub wind_ned_m_s: [f64; 3],
+    /// Control force in body axes, N.
+    pub control_force_body_n: [f64; 3],
+    /// Control moment about the centre of mass in body axes, N·m.
+    pub control_moment_body_nm: [f64; 3],
+}
+
+/// Everything the right-hand side needs besides the state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RigidBody {
+    pub mass_kg: f64,
+    /// Principal inertias (I_x, I_y, I_z), kg·m².
+    pub inertia_kg_m2: Vector3<f64>,
+    pub frame: AttitudeFrame,
+    pub earth: EarthModel,
+    pub gravity: bool,
+    pub atmosphere: AtmosphereModel,
+    pub aero: AeroChoice,
+    pub inputs: ExternalInputs,
+}
+
+/// Quantities derived from a state, shared by the right-hand side and the outputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kinematics {
+    /// Normalised attitude of F relative to I.
+    pub q_if: UnitQuaternion<f64>,
+    /// Rotation from body axes to F (about x by φ_s).
+    pub c_fb: Matrix3<f64>,
+    /// Position in ECEF, m.
+    pub r_ecef_m: Vector3<f64>,
+    /// Rotation matrix I → E at this time.
+    pub c_ei: Matrix3<f64>,
+    pub geodetic: Geodetic,
+    pub air: AtmosphereSample,
+    /// Air-relative velocity in F, m/s.
+    pub v_air_f_m_s: Vector3<f64>,
+    /// Earth-relative velocity in ECEF axes, m/s.
+    pub v_earth_ecef_m_s: Vector3<f64>,
+}
+
+/// Rotation about x by `angle` (maps body-axis components into F when angle = φ_s).
+#[inline]
+pub fn rot_x(angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
+}
+
+/// Rotation I → E after `t` seconds of Earth rotation at `omega` rad/s.
+#[inline]
+pub fn c_ei(omega: f64, t: f64) -> Matrix3<f64> {
+    let (s, c) = (omega * t).sin_cos();
+    Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+impl RigidBody {
+    /// The quantities of [`Kinematics`] at (t, y).
+    pub fn kinematics(&self, t: f64, y: &StateVector) -> Kinematics {
+        let r_i = y.fixed_rows::<3>(idx::POS).into_owned();
+        let v_i = y.fixed_rows::<3>(idx::VEL).into_owned();
+        let q_if = UnitQuaternion::from_quaternion(Quaternion::new(
+            y[idx::QUAT],
+            y[idx::QUAT + 1],
+            y[idx::QUAT + 2],
+            y[idx::QUAT + 3],
+        ));
+        let c_fb = rot_x(y[idx::SPIN]);
+        let we = self.earth.rotation_rate_rad_s;
+        let c_ei = c_ei(we, t);
+        let r_e = c_ei * r_i;
+        let geodetic = self.earth.geodetic_from_ecef(&r_e);
+        let air = self.atmosphere.sample(geodetic.altitude_m);
+        let omega_e = Vector3::new(0.0, 0.0, we);
+        // Earth-relative velocity, in inertial axes then ECEF axes.
+        let v_rel_i = v_i - omega_e.cross(&r_i);
+        let v_earth_ecef = c_ei * v_rel_i;
+        let w = self.inputs.wind_ned_m_s;
+        let v_air_i = if w == [0.0; 3] {
+            v_rel_i
+        } else {
+            let c_en = self
+                .earth
+                .ned_to_ecef(geodetic.latitude_rad, geodetic.longitude_rad);
+            v_rel_i - c_ei.transpose() * (c_en * Vector3::new(w[0], w[1], w[2]))
+        };
+        let v_air_f = q_if.inverse_transform_vector(&v_air_i);
+        Kinematics {
+            q_if,
+            c_fb,
+            r_ecef_m: r_e,
+            c_ei,
+            geodetic,
+            air,
+            v_air_f_m_s: v_air_f,
+            v_earth_ecef_m_s: v_earth_ecef,
+        }
+    }
+
+    /// Aerodynamic loads (in F) for a state whose kinematics are known.
+    pub fn aero_loads(&self, k: &Kinematics, y: &StateVector) -> AeroLoads {
+        self.aero.loads(&AeroInput {
+            velocity_air_m_s: k.v_air_f_m_s,
+            angular_velocity_rad_s: y.fixed_rows::<3>(idx::OMEGA).into_owned(),
+            density_kg_m3: k.air.density_kg_m3,
+            speed_of_sound_m_s: k.air.speed_of_sound_m_s,
+        })
+    }
+
+    /// Angular velocity of the frame F relative to inertial space, in F.
+    #[inline]
+    pub fn frame_rate(&self, omega_f: &Vector3<f64>) -> Vector3<f64> {
+        match self.frame {
+            AttitudeFrame::Body => *omega_f,
+            AttitudeFrame::NonRolling => Vector3::new(0.0, omega_f.y, omega_f.z),
+        }
+    }
+}
+
+impl OdeSystem<STATE_DIM> for RigidBody {
+    fn derivative(&self, t: f64, y: &StateVector) -> StateVector {
+        let k = self.kinematics(t, y);
+        let loads = self.aero_loads(&k, y);
+        let fc = self.inputs.control_force_body_n;
+        let mc = self.inputs.control_moment_body_nm;
+        let force_f = loads.force_n + k.c_fb * Vector3::new(fc[0], fc[1], fc[2]);
+        let moment_f = loads.moment_nm + k.c_fb * Vector3::new(mc[0], mc[1], mc[2]);
+
+        let r_i = y.fixed_rows::<3>(idx::POS).into_owned();
+        let mut accel_i = k.q_if.transform_vector(&force_f) / self.mass_kg;
+        if self.gravity {
+            // J2 is symmetric about the polar axis, shared by I and E: evaluate in I directly.
+            accel_i += self.earth.gravitation(&r_i);
+        }
+
+        let omega = y.fixed_rows::<3>(idx::OMEGA).into_owned();
+        let inertia = self.inertia_kg_m2;
+        let big_omega = self.frame_rate(&omega);
+        let h = inertia.component_mul(&omega);
+        let omega_dot = (moment_f - big_omega.cross(&h)).component_div(&inertia);
+        // Quaternion kinematics on the raw (unnormalised) state: q̇ = ½ q ⊗ (0, Ω).
+        let q = Quaternion::new(
+            y[idx::QUAT],
+            y[idx::QUAT + 1],
+            y[idx::QUAT + 2],
+            y[idx::QUAT + 3],
+        );
+        let q_dot = q * Quaternion::from_imag(big_omega) * 0.5;
+
+        let mut dy = StateVector::zeros();
+        dy.fixed_rows_mut::<3>(idx::POS)
+            .copy_from(&y.fixed_rows::<3>(idx::VEL));
+        dy.fixed_rows_mut::<3>(idx::VEL).copy_from(&accel_i);
+        dy[idx::QUAT] = q_dot.w;
+        dy[idx::QUAT + 1] = q_dot.i;
+        dy[idx::QUAT + 2] = q_dot.j;
+        dy[idx::QUAT + 3] = q_dot.k;
+        dy.fixed_rows_mut::<3>(idx::OMEGA).copy_from(&omega_dot);
+        dy[idx::SPIN] = omega.x - big_omega.x;
+        dy
+    }
+}

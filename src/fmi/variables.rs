@@ -1,0 +1,992 @@
+//! The variable table: the single source of truth for the FMI interface.
+//!
+//! Every exposed variable is one [`Variable`] entry. The table drives value-reference dispatch
+//! (get/set), the per-variable set rules, `modelDescription.xml`, the HTML documentation and the
+//! GUID (a hash of the table's contents). Value references are assigned in table order, per base
+//! type, starting at 0.
+
+use std::sync::OnceLock;
+
+use crate::dynamics::ExternalInputs;
+use crate::sim::{Outputs, Parameters};
+
+/// FMI base type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// FMI causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Independent,
+}
+
+/// FMI variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// How a variable's value is read and written. All values travel as `f64`: Integer values are
+/// exact in `f64`, Booleans are 0 or 1.
+#[derive(Clone, Copy)]
+pub enum Access {
+    Param {
+        get: fn(&Parameters) -> f64,
+        set: fn(&mut Parameters, f64),
+    },
+    Input {
+        get: fn(&ExternalInputs) -> f64,
+        set: fn(&mut ExternalInputs, f64),
+    },
+    Output(fn(&Outputs) -> f64),
+    Time,
+}
+
+/// One interface variable.
+#[derive(Clone)]
+pub struct Variable {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub var_type: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// SI unit ("" for dimensionless or non-Real).
+    pub unit: &'static str,
+    /// Display unit ("" for none); `deg` for angles.
+    pub display_unit: &'static str,
+    pub description: &'static str,
+    /// Allowed range, checked on set (inclusive).
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// Enumeration labels for Integer variables: (value, label).
+    pub enumeration: &'static [(i32, &'static str)],
+    pub access: Access,
+}
+
+impl Variable {
+    /// Start value from the defaults (None for outputs and the independent variable).
+    pub fn start(&self) -> Option<f64> {
+        match self.access {
+            Access::Param { get, .. } => Some(get(&Parameters::default())),
+            Access::Input { get, .. } => Some(get(&ExternalInputs::default())),
+            _ => None,
+        }
+    }
+
+    /// Allowed range as text, for messages.
+    pub fn range_text(&self) -> String {
+        if !self.enumeration.is_empty() {
+            let items: Vec<String> = self
+                .enumeration
+                .iter()
+                .map(|(v, l)| format!("{v} {l}"))
+                .collect();
+            return format!("{{{}}}", items.join(", "));
+        }
+        let lo = self.min.map_or("-inf".to_string(), |v| format!("{v}"));
+        let hi = self.max.map_or("inf".to_string(), |v| format!("{v}"));
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        format!("[{lo}, {hi}]{unit}")
+    }
+}
+
+const PI: f64 = std::f64::consts::PI;
+
+struct Builder {
+    vars: Vec<Variable>,
+    next: [u32; 3],
+}
+
+impl Builder {
+    #[allow(clippy::too_many_arguments)]
+    fn push(
+        &mut self,
+        name: &'static str,
+        var_type: VarType,
+        causality: Causality,
+        variability: Variability,
+        unit: &'static str,
+        description: &'static str,
+        min: Option<f64>,
+        max: Option<f64>,
+        enumeration: &'static [(i32, &'static str)],
+        access: Access,
+    ) {
+        let slot = match var_type {
+            VarType::Real => 0,
+            VarType::Integer => 1,
+            VarType::Boolean => 2,
+        };
+        let vr = self.next[slot];
+        self.next[slot] += 1;
+        let display_unit = if unit == "rad" {
+            "deg"
+        } else if unit == "rad/s" {
+            "deg/s"
+        } else {
+            ""
+        };
+        self.vars.push(Variable {
+            name,
+            value_reference: vr,
+            var_type,
+            causality,
+            variability,
+            unit,
+            display_unit,
+            description,
+            min,
+            max,
+            enumeration,
+            access,
+        });
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn param(
+        &mut self,
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        min: Option<f64>,
+        max: Option<f64>,
+        tunable: bool,
+        get: fn(&Parameters) -> f64,
+        set: fn(&mut Parameters, f64),
+    ) {
+        let v = if tunable {
+            Variability::Tunable
+        } else {
+            Variability::Fixed
+        };
+        self.push(
+            name,
+            VarType::Real,
+            Causality::Parameter,
+            v,
+            unit,
+            description,
+            min,
+            max,
+            &[],
+            Access::Param { get, set },
+        );
+    }
+
+    fn flag(
+        &mut self,
+        name: &'static str,
+        description: &'static str,
+        get: fn(&Parameters) -> f64,
+        set: fn(&mut Parameters, f64),
+    ) {
+        self.push(
+            name,
+            VarType::Boolean,
+            Causality::Parameter,
+            Variability::Fixed,
+            "",
+            description,
+            None,
+            None,
+            &[],
+            Access::Param { get, set },
+        );
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn choice(
+        &mut self,
+        name: &'static str,
+        description: &'static str,
+        tunable: bool,
+        enumeration: &'static [(i32, &'static str)],
+        get: fn(&Parameters) -> f64,
+        set: fn(&mut Parameters, f64),
+    ) {
+        let v = if tunable {
+            Variability::Tunable
+        } else {
+            Variability::Fixed
+        };
+        let min = enumeration.iter().map(|e| e.0).min().map(f64::from);
+        let max = enumeration.iter().map(|e| e.0).max().map(f64::from);
+        self.push(
+            name,
+            VarType::Integer,
+            Causality::Parameter,
+            v,
+            "",
+            description,
+            min,
+            max,
+            enumeration,
+            Access::Param { get, set },
+        );
+    }
+
+    fn input(
+        &mut self,
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&ExternalInputs) -> f64,
+        set: fn(&mut ExternalInputs, f64),
+    ) {
+        self.push(
+            name,
+            VarType::Real,
+            Causality::Input,
+            Variability::Continuous,
+            unit,
+            description,
+            None,
+            None,
+            &[],
+            Access::Input { get, set },
+        );
+    }
+
+    fn output(
+        &mut self,
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&Outputs) -> f64,
+    ) {
+        self.push(
+            name,
+            VarType::Real,
+            Causality::Output,
+            Variability::Continuous,
+            unit,
+            description,
+            None,
+            None,
+            &[],
+            Access::Output(get),
+        );
+    }
+
+    fn status(&mut self, name: &'static str, description: &'static str, get: fn(&Outputs) -> f64) {
+        self.push(
+            name,
+            VarType::Boolean,
+            Causality::Output,
+            Variability::Discrete,
+            "",
+            description,
+            None,
+            None,
+            &[],
+            Access::Output(get),
+        );
+    }
+}
+
+fn b(x: bool) -> f64 {
+    if x {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+/// Enumeration of `aero.model`.
+pub const AERO_MODELS: &[(i32, &str)] = &[
+    (0, "none (vacuum)"),
+    (1, "linear coefficients"),
+    (2, "embedded Newtonian (not yet implemented)"),
+    (3, "modified Newtonian (not yet implemented)"),
+];
+/// Enumeration of `environment.atmosphere`.
+pub const ATMOSPHERES: &[(i32, &str)] = &[
+    (1, "US Standard Atmosphere 1976"),
+    (2, "exponential (thesis A.13)"),
+    (3, "constant sea-level air"),
+];
+/// Enumeration of `environment.earth`.
+pub const EARTHS: &[(i32, &str)] = &[
+    (1, "WGS-84 ellipsoid with J2 gravity, rotating"),
+    (2, "spherical, rotating (thesis)"),
+    (3, "spherical, not rotating"),
+];
+/// Enumeration of `solver.method`.
+pub const METHODS: &[(i32, &str)] = &[
+    (1, "Dormand-Prince 5(4), adaptive"),
+    (2, "classical RK4, fixed step solver.max_step"),
+];
+
+fn build() -> Vec<Variable> {
+    let mut t = Builder {
+        vars: Vec::new(),
+        next: [0; 3],
+    };
+    let pos = Some(0.0);
+    t.push(
+        "time",
+        VarType::Real,
+        Causality::Independent,
+        Variability::Continuous,
+        "s",
+        "Simulation time",
+        None,
+        None,
+        &[],
+        Access::Time,
+    );
+    // --- vehicle ---
+    t.param(
+        "vehicle.mass",
+        "kg",
+        "Vehicle mass",
+        pos,
+        None,
+        false,
+        |p| p.vehicle.mass_kg,
+        |p, v| p.vehicle.mass_kg = v,
+    );
+    t.param("vehicle.diameter", "m", "Base (cylinder) diameter d; aerodynamic reference length, reference area pi d^2/4. Default 0.65 m: the thesis does not state it; its C_A ~ 0.17 and 65% velocity retention imply 0.63-0.71 m", pos, None, false, |p| p.vehicle.diameter_m, |p, v| p.vehicle.diameter_m = v);
+    t.param(
+        "vehicle.length_to_diameter",
+        "1",
+        "Body length over diameter L/d",
+        pos,
+        None,
+        false,
+        |p| p.vehicle.length_to_diameter,
+        |p, v| p.vehicle.length_to_diameter = v,
+    );
+    t.param(
+        "vehicle.nose_radius_ratio",
+        "1",
+        "Nose radius over base radius r_n/r_b (thesis d_n/d)",
+        Some(0.0),
+        Some(0.999),
+        false,
+        |p| p.vehicle.nose_radius_ratio,
+        |p, v| p.vehicle.nose_radius_ratio = v,
+    );
+    t.param(
+        "vehicle.cone_half_angle",
+        "rad",
+        "Half-angle of the nose cone (tangent to the spherical cap)",
+        Some(1e-3),
+        Some(PI / 2.0 - 1e-3),
+        false,
+        |p| p.vehicle.cone_half_angle_rad,
+        |p, v| p.vehicle.cone_half_angle_rad = v,
+    );
+    t.param(
+        "vehicle.cg_to_length",
+        "1",
+        "Centre of gravity behind the nose tip, as a fraction of the length x_cg/L",
+        Some(1e-3),
+        Some(0.999),
+        false,
+        |p| p.vehicle.cg_to_length,
+        |p, v| p.vehicle.cg_to_length = v,
+    );
+    t.flag("vehicle.inertia_from_shape", "True: inertias of a homogeneous body of the given shape and mass about its own centroid (thesis reading); false: vehicle.inertia_x/y/z", |p| b(p.vehicle.inertia_from_shape), |p, v| p.vehicle.inertia_from_shape = v != 0.0);
+    t.param(
+        "vehicle.inertia_x",
+        "kg.m2",
+        "Principal (roll) inertia I_x, used when vehicle.inertia_from_shape is false",
+        pos,
+        None,
+        false,
+        |p| p.vehicle.inertia_kg_m2[0],
+        |p, v| p.vehicle.inertia_kg_m2[0] = v,
+    );
+    t.param("vehicle.inertia_y", "kg.m2", "Principal inertia I_y about the body y axis, used when vehicle.inertia_from_shape is false", pos, None, false, |p| p.vehicle.inertia_kg_m2[1], |p, v| p.vehicle.inertia_kg_m2[1] = v);
+    t.param("vehicle.inertia_z", "kg.m2", "Principal inertia I_z about the body z axis, used when vehicle.inertia_from_shape is false", pos, None, false, |p| p.vehicle.inertia_kg_m2[2], |p, v| p.vehicle.inertia_kg_m2[2] = v);
+    // --- initial conditions ---
+    t.param(
+        "initial.altitude",
+        "m",
+        "Initial altitude above the reference surface (WGS-84 ellipsoid or sphere)",
+        Some(0.0),
+        Some(2.0e6),
+        false,
+        |p| p.initial.altitude_m,
+        |p, v| p.initial.altitude_m = v,
+    );
+    t.param(
+        "initial.latitude",
+        "rad",
+        "Initial latitude (geodetic on WGS-84, geocentric on the sphere)",
+        Some(-PI / 2.0),
+        Some(PI / 2.0),
+        false,
+        |p| p.initial.latitude_rad,
+        |p, v| p.initial.latitude_rad = v,
+    );
+    t.param(
+        "initial.longitude",
+        "rad",
+        "Initial longitude, east positive",
+        Some(-2.0 * PI),
+        Some(2.0 * PI),
+        false,
+        |p| p.initial.longitude_rad,
+        |p, v| p.initial.longitude_rad = v,
+    );
+    t.param(
+        "initial.speed",
+        "m/s",
+        "Initial speed relative to the Earth",
+        Some(0.0),
+        Some(3.0e4),
+        false,
+        |p| p.initial.speed_m_s,
+        |p, v| p.initial.speed_m_s = v,
+    );
+    t.param(
+        "initial.flight_path_angle",
+        "rad",
+        "Initial flight-path angle of the Earth-relative velocity above the local horizontal",
+        Some(-PI / 2.0),
+        Some(PI / 2.0),
+        false,
+        |p| p.initial.flight_path_angle_rad,
+        |p, v| p.initial.flight_path_angle_rad = v,
+    );
+    t.param(
+        "initial.heading",
+        "rad",
+        "Initial heading of the Earth-relative velocity, clockwise from north (pi/2 = east)",
+        Some(-2.0 * PI),
+        Some(2.0 * PI),
+        false,
+        |p| p.initial.heading_rad,
+        |p, v| p.initial.heading_rad = v,
+    );
+    t.param("initial.angle_of_attack", "rad", "Initial angle of attack alpha = atan(w/u) of the Earth-relative velocity in body axes (used when initial.attitude_from_velocity)", Some(-PI), Some(PI), false, |p| p.initial.angle_of_attack_rad, |p, v| p.initial.angle_of_attack_rad = v);
+    t.param(
+        "initial.sideslip",
+        "rad",
+        "Initial sideslip beta = asin(v/V) (used when initial.attitude_from_velocity)",
+        Some(-PI / 2.0),
+        Some(PI / 2.0),
+        false,
+        |p| p.initial.sideslip_rad,
+        |p, v| p.initial.sideslip_rad = v,
+    );
+    t.param("initial.roll_rate", "rad/s", "Initial body rate p about x, relative to inertial space, body axes. Default 17000 rad/s: the spin the thesis finds necessary for S_g = 1 (Ch. 7.1.2)", Some(-1.0e5), Some(1.0e5), false, |p| p.initial.body_rates_rad_s[0], |p, v| p.initial.body_rates_rad_s[0] = v);
+    t.param(
+        "initial.pitch_rate",
+        "rad/s",
+        "Initial body rate q about y, relative to inertial space, body axes",
+        Some(-1.0e5),
+        Some(1.0e5),
+        false,
+        |p| p.initial.body_rates_rad_s[1],
+        |p, v| p.initial.body_rates_rad_s[1] = v,
+    );
+    t.param(
+        "initial.yaw_rate",
+        "rad/s",
+        "Initial body rate r about z, relative to inertial space, body axes",
+        Some(-1.0e5),
+        Some(1.0e5),
+        false,
+        |p| p.initial.body_rates_rad_s[2],
+        |p, v| p.initial.body_rates_rad_s[2] = v,
+    );
+    t.flag("initial.attitude_from_velocity", "True: attitude from flight-path angle, heading, alpha, beta and the bank angle initial.phi; false: from initial.phi/theta/psi", |p| b(p.initial.attitude_from_velocity), |p, v| p.initial.attitude_from_velocity = v != 0.0);
+    t.param("initial.phi", "rad", "Initial roll Euler angle relative to local NED (3-2-1); when initial.attitude_from_velocity it is the bank angle of the wind axes about the velocity", Some(-2.0 * PI), Some(2.0 * PI), false, |p| p.initial.euler_rad[0], |p, v| p.initial.euler_rad[0] = v);
+    t.param("initial.theta", "rad", "Initial pitch Euler angle relative to local NED (used when initial.attitude_from_velocity is false)", Some(-2.0 * PI), Some(2.0 * PI), false, |p| p.initial.euler_rad[1], |p, v| p.initial.euler_rad[1] = v);
+    t.param("initial.psi", "rad", "Initial yaw Euler angle relative to local NED (used when initial.attitude_from_velocity is false)", Some(-2.0 * PI), Some(2.0 * PI), false, |p| p.initial.euler_rad[2], |p, v| p.initial.euler_rad[2] = v);
+    // --- environment ---
+    t.choice(
+        "environment.atmosphere",
+        "Atmosphere model",
+        false,
+        ATMOSPHERES,
+        |p| f64::from(p.environment.atmosphere),
+        |p, v| p.environment.atmosphere = v as i32,
+    );
+    t.choice(
+        "environment.earth",
+        "Earth model",
+        false,
+        EARTHS,
+        |p| f64::from(p.environment.earth),
+        |p, v| p.environment.earth = v as i32,
+    );
+    t.flag(
+        "environment.gravity",
+        "Gravitation on (true) or off",
+        |p| b(p.environment.gravity),
+        |p, v| p.environment.gravity = v != 0.0,
+    );
+    t.param(
+        "environment.exponential.sea_level_density",
+        "kg/m3",
+        "Sea-level density rho_0 of the exponential atmosphere (thesis A.13)",
+        Some(0.0),
+        None,
+        false,
+        |p| p.environment.exponential_sea_level_density_kg_m3,
+        |p, v| p.environment.exponential_sea_level_density_kg_m3 = v,
+    );
+    t.param("environment.exponential.scale_height", "m", "Scale height H = 1/beta of the exponential atmosphere (thesis A.13); 7160 m is the 0-30 km secant of US76", pos, None, false, |p| p.environment.exponential_scale_height_m, |p, v| p.environment.exponential_scale_height_m = v);
+    // --- aerodynamics ---
+    t.choice(
+        "aero.model",
+        "Aerodynamic model",
+        true,
+        AERO_MODELS,
+        |p| f64::from(p.aero.model),
+        |p, v| p.aero.model = v as i32,
+    );
+    t.param(
+        "aero.coeff.cd0",
+        "1",
+        "Zero-yaw drag coefficient C_D0 (reference area pi d^2/4)",
+        Some(-1e4),
+        Some(1e4),
+        true,
+        |p| p.aero.coefficients.cd0,
+        |p, v| p.aero.coefficients.cd0 = v,
+    );
+    t.param(
+        "aero.coeff.cd_alpha2",
+        "1",
+        "Yaw-drag coefficient C_D,delta2 (C_D = C_D0 + C_D,delta2 sin^2 alpha_t)",
+        Some(-1e4),
+        Some(1e4),
+        true,
+        |p| p.aero.coefficients.cd_alpha2,
+        |p, v| p.aero.coefficients.cd_alpha2 = v,
+    );
+    t.param(
+        "aero.coeff.cl_alpha",
+        "1",
+        "Lift-force slope C_L,alpha per rad",
+        Some(-1e4),
+        Some(1e4),
+        true,
+        |p| p.aero.coefficients.cl_alpha,
+        |p, v| p.aero.coefficients.cl_alpha = v,
+    );
+    t.param("aero.coeff.cm_alpha", "1", "Overturning-moment slope C_M,alpha per rad about the cg (positive: statically unstable); reference length d", Some(-1e4), Some(1e4), true, |p| p.aero.coefficients.cm_alpha, |p, v| p.aero.coefficients.cm_alpha = v);
+    t.param(
+        "aero.coeff.cm_damping",
+        "1",
+        "Pitch-damping sum C_Mq + C_M,alphadot (rates normalised by d/V)",
+        Some(-1e4),
+        Some(1e4),
+        true,
+        |p| p.aero.coefficients.cm_damping,
+        |p, v| p.aero.coefficients.cm_damping = v,
+    );
+    t.param(
+        "aero.coeff.cn_p_alpha",
+        "1",
+        "Magnus-force coefficient C_Np,alpha (spin normalised by d/V)",
+        Some(-1e4),
+        Some(1e4),
+        true,
+        |p| p.aero.coefficients.cn_p_alpha,
+        |p, v| p.aero.coefficients.cn_p_alpha = v,
+    );
+    t.param(
+        "aero.coeff.cm_p_alpha",
+        "1",
+        "Magnus-moment coefficient C_Mp,alpha (spin normalised by d/V)",
+        Some(-1e4),
+        Some(1e4),
+        true,
+        |p| p.aero.coefficients.cm_p_alpha,
+        |p, v| p.aero.coefficients.cm_p_alpha = v,
+    );
+    t.param(
+        "aero.coeff.cl_p",
+        "1",
+        "Roll-damping coefficient C_lp (spin normalised by d/V)",
+        Some(-1e4),
+        Some(1e4),
+        true,
+        |p| p.aero.coefficients.cl_p,
+        |p, v| p.aero.coefficients.cl_p = v,
+    );
+    // --- solver and analysis ---
+    t.choice(
+        "solver.method",
+        "Integration method",
+        true,
+        METHODS,
+        |p| f64::from(p.solver.method),
+        |p, v| p.solver.method = v as i32,
+    );
+    t.param("solver.relative_tolerance", "1", "Relative tolerance of the adaptive solver (absolute scales: 1 m, 1 m/s, 1 rad/s, 1 rad times this)", Some(1e-14), Some(1e-2), true, |p| p.solver.relative_tolerance, |p, v| p.solver.relative_tolerance = v);
+    t.param(
+        "solver.max_step",
+        "s",
+        "Maximum step of the adaptive solver; the fixed step of RK4",
+        Some(1e-9),
+        Some(1e3),
+        true,
+        |p| p.solver.max_step_s,
+        |p, v| p.solver.max_step_s = v,
+    );
+    t.param(
+        "analysis.tumble_threshold",
+        "rad",
+        "status.tumbling latches true once the total angle of attack exceeds this",
+        Some(1e-6),
+        Some(PI),
+        true,
+        |p| p.tumble_threshold_rad,
+        |p, v| p.tumble_threshold_rad = v,
+    );
+    // --- inputs ---
+    t.input(
+        "wind.north",
+        "m/s",
+        "Wind velocity relative to the Earth, north component (NED)",
+        |i| i.wind_ned_m_s[0],
+        |i, v| i.wind_ned_m_s[0] = v,
+    );
+    t.input(
+        "wind.east",
+        "m/s",
+        "Wind velocity relative to the Earth, east component (NED)",
+        |i| i.wind_ned_m_s[1],
+        |i, v| i.wind_ned_m_s[1] = v,
+    );
+    t.input(
+        "wind.down",
+        "m/s",
+        "Wind velocity relative to the Earth, down component (NED)",
+        |i| i.wind_ned_m_s[2],
+        |i, v| i.wind_ned_m_s[2] = v,
+    );
+    t.input(
+        "control.force_x",
+        "N",
+        "External control force, body x axis (through the cg)",
+        |i| i.control_force_body_n[0],
+        |i, v| i.control_force_body_n[0] = v,
+    );
+    t.input(
+        "control.force_y",
+        "N",
+        "External control force, body y axis (through the cg)",
+        |i| i.control_force_body_n[1],
+        |i, v| i.control_force_body_n[1] = v,
+    );
+    t.input(
+        "control.force_z",
+        "N",
+        "External control force, body z axis (through the cg)",
+        |i| i.control_force_body_n[2],
+        |i, v| i.control_force_body_n[2] = v,
+    );
+    t.input(
+        "control.moment_x",
+        "N.m",
+        "External control moment about the cg, body x axis",
+        |i| i.control_moment_body_nm[0],
+        |i, v| i.control_moment_body_nm[0] = v,
+    );
+    t.input(
+        "control.moment_y",
+        "N.m",
+        "External control moment about the cg, body y axis",
+        |i| i.control_moment_body_nm[1],
+        |i, v| i.control_moment_body_nm[1] = v,
+    );
+    t.input(
+        "control.moment_z",
+        "N.m",
+        "External control moment about the cg, body z axis",
+        |i| i.control_moment_body_nm[2],
+        |i, v| i.control_moment_body_nm[2] = v,
+    );
+    // --- outputs ---
+    t.output(
+        "position.altitude",
+        "m",
+        "Altitude above the reference surface (WGS-84 ellipsoid or sphere)",
+        |o| o.altitude_m,
+    );
+    t.output(
+        "position.latitude",
+        "rad",
+        "Latitude (geodetic on WGS-84, geocentric on the sphere)",
+        |o| o.latitude_rad,
+    );
+    t.output(
+        "position.longitude",
+        "rad",
+        "Longitude, east positive",
+        |o| o.longitude_rad,
+    );
+    t.output(
+        "velocity.airspeed",
+        "m/s",
+        "Speed relative to the air",
+        |o| o.airspeed_m_s,
+    );
+    t.output(
+        "velocity.mach",
+        "1",
+        "Mach number (airspeed over local speed of sound)",
+        |o| o.mach,
+    );
+    t.output(
+        "velocity.dynamic_pressure",
+        "Pa",
+        "Dynamic pressure 0.5 rho V^2 (air-relative)",
+        |o| o.dynamic_pressure_pa,
+    );
+    t.output(
+        "velocity.flight_path_angle",
+        "rad",
+        "Flight-path angle of the Earth-relative velocity above the local horizontal",
+        |o| o.flight_path_angle_rad,
+    );
+    t.output(
+        "velocity.heading",
+        "rad",
+        "Heading of the Earth-relative velocity, clockwise from north",
+        |o| o.heading_rad,
+    );
+    t.output(
+        "velocity.north",
+        "m/s",
+        "Earth-relative velocity, north (NED)",
+        |o| o.velocity_ned_m_s[0],
+    );
+    t.output(
+        "velocity.east",
+        "m/s",
+        "Earth-relative velocity, east (NED)",
+        |o| o.velocity_ned_m_s[1],
+    );
+    t.output(
+        "velocity.down",
+        "m/s",
+        "Earth-relative velocity, down (NED)",
+        |o| o.velocity_ned_m_s[2],
+    );
+    t.output(
+        "attitude.phi",
+        "rad",
+        "Roll Euler angle relative to local NED (3-2-1)",
+        |o| o.euler_rad[0],
+    );
+    t.output(
+        "attitude.theta",
+        "rad",
+        "Pitch Euler angle relative to local NED (3-2-1)",
+        |o| o.euler_rad[1],
+    );
+    t.output(
+        "attitude.psi",
+        "rad",
+        "Yaw Euler angle relative to local NED (3-2-1)",
+        |o| o.euler_rad[2],
+    );
+    t.output(
+        "attitude.alpha",
+        "rad",
+        "Angle of attack atan2(w, u) of the air-relative velocity in body axes",
+        |o| o.alpha_rad,
+    );
+    t.output(
+        "attitude.beta",
+        "rad",
+        "Sideslip asin(v/V) of the air-relative velocity in body axes",
+        |o| o.beta_rad,
+    );
+    t.output(
+        "attitude.alpha_total",
+        "rad",
+        "Total angle of attack between the body axis and the air-relative velocity",
+        |o| o.alpha_total_rad,
+    );
+    t.output(
+        "rates.p",
+        "rad/s",
+        "Body rate about x, relative to inertial space, body axes",
+        |o| o.body_rates_rad_s[0],
+    );
+    t.output(
+        "rates.q",
+        "rad/s",
+        "Body rate about y, relative to inertial space, body axes",
+        |o| o.body_rates_rad_s[1],
+    );
+    t.output(
+        "rates.r",
+        "rad/s",
+        "Body rate about z, relative to inertial space, body axes",
+        |o| o.body_rates_rad_s[2],
+    );
+    t.output(
+        "atmosphere.density",
+        "kg/m3",
+        "Free-stream air density",
+        |o| o.density_kg_m3,
+    );
+    t.output(
+        "atmosphere.temperature",
+        "K",
+        "Free-stream air temperature",
+        |o| o.temperature_k,
+    );
+    t.output(
+        "atmosphere.pressure",
+        "Pa",
+        "Free-stream static pressure",
+        |o| o.pressure_pa,
+    );
+    t.output(
+        "atmosphere.speed_of_sound",
+        "m/s",
+        "Free-stream speed of sound",
+        |o| o.speed_of_sound_m_s,
+    );
+    t.output("aero.force_x", "N", "Aerodynamic force, body x axis", |o| {
+        o.aero_force_body_n[0]
+    });
+    t.output("aero.force_y", "N", "Aerodynamic force, body y axis", |o| {
+        o.aero_force_body_n[1]
+    });
+    t.output("aero.force_z", "N", "Aerodynamic force, body z axis", |o| {
+        o.aero_force_body_n[2]
+    });
+    t.output(
+        "aero.moment_x",
+        "N.m",
+        "Aerodynamic moment about the cg, body x axis",
+        |o| o.aero_moment_body_nm[0],
+    );
+    t.output(
+        "aero.moment_y",
+        "N.m",
+        "Aerodynamic moment about the cg, body y axis",
+        |o| o.aero_moment_body_nm[1],
+    );
+    t.output(
+        "aero.moment_z",
+        "N.m",
+        "Aerodynamic moment about the cg, body z axis",
+        |o| o.aero_moment_body_nm[2],
+    );
+    t.status("status.impact", "True once the vehicle has reached the ground (altitude 0); the step that hits it ends there with fmi2Discard", |o| b(o.impact));
+    t.status(
+        "status.tumbling",
+        "True once the total angle of attack has exceeded analysis.tumble_threshold (latched)",
+        |o| b(o.tumbling),
+    );
+    t.vars
+}
+
+/// The variable table (built once; immutable).
+pub fn table() -> &'static [Variable] {
+    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+/// Index into [`table`] of the variable with this type and value reference.
+pub fn lookup(var_type: VarType, vr: u32) -> Option<&'static Variable> {
+    static INDEX: OnceLock<[Vec<usize>; 3]> = OnceLock::new();
+    let index = INDEX.get_or_init(|| {
+        let mut idx: [Vec<usize>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+        for (i, v) in table().iter().enumerate() {
+            let slot = match v.var_type {
+                VarType::Real => 0,
+                VarType::Integer => 1,
+                VarType::Boolean => 2,
+            };
+            debug_assert_eq!(idx[slot].len(), v.value_reference as usize);
+            idx[slot].push(i);
+        }
+        idx
+    });
+    let slot = match var_type {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        VarType::Boolean => 2,
+    };
+    index[slot].get(vr as usize).map(|&i| &table()[i])
+}
+
+/// Find a variable by name.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    table().iter().find(|v| v.name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn names_and_value_references_are_unique() {
+        let mut names = HashSet::new();
+        let mut vrs = HashSet::new();
+        for v in table() {
+            assert!(names.insert(v.name), "duplicate name {}", v.name);
+            assert!(
+                vrs.insert((v.var_type, v.value_reference)),
+                "duplicate vr {}",
+                v.name
+            );
+            assert!(!v.description.is_empty(), "{} has no description", v.name);
+            assert_eq!(lookup(v.var_type, v.value_reference).unwrap().name, v.name);
+        }
+    }
+
+    #[test]
+    fn start_values_lie_in_their_ranges() {
+        for v in table() {
+            if let Some(s) = v.start() {
+                assert!(
+                    v.min.is_none_or(|m| s >= m),
+                    "{} start {s} below min",
+                    v.name
+                );
+                assert!(
+                    v.max.is_none_or(|m| s <= m),
+                    "{} start {s} above max",
+                    v.name
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_parameter_setter_round_trips() {
+        for v in table() {
+            if let Access::Param { get, set } = v.access {
+                let mut p = Parameters::default();
+                let x = if v.var_type == VarType::Real {
+                    0.123_456
+                } else {
+                    1.0
+                };
+                set(&mut p, x);
+                assert_eq!(get(&p), x, "{}", v.name);
+            }
+        }
+    }
+}

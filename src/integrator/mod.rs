@@ -1,0 +1,439 @@
+//! Single-step ODE integrators: adaptive Dormand–Prince 5(4) and fixed-step classical RK4.
+//!
+//! Only single-step methods are offered: the state at a communication point is then the complete
+//! solver memory (plus the proposed next step size), which is what FMU state save/restore and a
+//! variable communication step need. The integrators know nothing of the vehicle: they step any
+//! [`OdeSystem`].
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// A first-order system y' = f(t, y) of fixed dimension `N`.
+pub trait OdeSystem<const N: usize> {
+    /// Right-hand side f(t, y).
+    fn derivative(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
+}
+
+/// Integration method (the `solver.method` enumeration).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Method {
+    /// 1: Dormand–Prince 5(4), adaptive step, local extrapolation (Hairer, Nørsett & Wanner,
+    /// *Solving ODEs I*, §II.4–5).
+    DormandPrince54,
+    /// 2: classical fourth-order Runge–Kutta with a fixed step (the last step of an interval is
+    /// shortened to land exactly on its end).
+    Rk4,
+}
+
+/// Step-control settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SolverSettings {
+    pub method: Method,
+    /// Relative tolerance of the adaptive method.
+    pub relative_tolerance: f64,
+    /// Maximum step (adaptive) or the fixed step (RK4), s.
+    pub max_step_s: f64,
+}
+
+/// Integration failures.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum IntegrationError {
+    #[error("the state became non-finite at t = {time_s} s (divergence)")]
+    NonFinite { time_s: f64 },
+    #[error("step size underflow at t = {time_s} s (h = {step_s:e} s): the solution cannot be integrated to the requested tolerance")]
+    StepSizeUnderflow { time_s: f64, step_s: f64 },
+}
+
+/// Counters of the work done, for benchmarks and diagnostics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct StepStatistics {
+    pub accepted: u64,
+    pub rejected: u64,
+    pub evaluations: u64,
+}
+
+// Dormand–Prince 5(4) tableau (Dormand & Prince 1980; Hairer et al., Table II.5.2).
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const B1: f64 = 35.0 / 384.0;
+const B3: f64 = 500.0 / 1113.0;
+const B4: f64 = 125.0 / 192.0;
+const B5: f64 = -2187.0 / 6784.0;
+const B6: f64 = 11.0 / 84.0;
+// Error coefficients b − b̂.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+/// One Dormand–Prince step of size `h` from (t, y) with k1 = f(t, y) given.
+/// Returns (y_{n+1}, k7 = f(t+h, y_{n+1}), error estimate vector).
+#[allow(clippy::type_complexity)]
+pub fn dopri_step<const N: usize, S: OdeSystem<N>>(
+    sys: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    h: f64,
+) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
+    let k2 = sys.derivative(t + C2 * h, &(y + k1 * (h * A21)));
+    let k3 = sys.derivative(t + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
+    let k4 = sys.derivative(t + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h));
+    let k5 = sys.derivative(
+        t + C5 * h,
+        &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h),
+    );
+    let k6 = sys.derivative(
+        t + h,
+        &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h),
+    );
+    let y1 = y + (k1 * B1 + k3 * B3 + k4 * B4 + k5 * B5 + k6 * B6) * h;
+    let k7 = sys.derivative(t + h, &y1);
+    let err = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
+    (y1, k7, err)
+}
+
+/// One classical RK4 step of size `h`.
+pub fn rk4_step<const N: usize, S: OdeSystem<N>>(
+    sys: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    h: f64,
+) -> SVector<f64, N> {
+    let k1 = sys.derivative(t, y);
+    let k2 = sys.derivative(t + 0.5 * h, &(y + k1 * (0.5 * h)));
+    let k3 = sys.derivative(t + 0.5 * h, &(y + k2 * (0.5 * h)));
+    let k4 = sys.derivative(t + h, &(y + k3 * h));
+    y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0)
+}
+
+/// Weighted RMS norm of an error vector (Hairer et al. eq. II.4.11), with per-component absolute
+/// scales `atol` and relative tolerance `rtol`.
+fn error_norm<const N: usize>(
+    err: &SVector<f64, N>,
+    y0: &SVector<f64, N>,
+    y1: &SVector<f64, N>,
+    atol: &SVector<f64, N>,
+    rtol: f64,
+) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..N {
+        let sc = atol[i] + rtol * y0[i].abs().max(y1[i].abs());
+        let e = err[i] / sc;
+        sum += e * e;
+    }
+    (sum / N as f64).sqrt()
+}
+
+/// A step that was accepted: (t0, y0) → (t1, y1).
+pub struct AcceptedStep<'a, const N: usize> {
+    pub t0: f64,
+    pub y0: &'a SVector<f64, N>,
+    pub t1: f64,
+    pub y1: &'a SVector<f64, N>,
+}
+
+/// What the observer of accepted steps asks the integrator to do.
+pub enum Control {
+    Continue,
+    /// Stop integrating; the observer has taken over the state.
+    Stop,
+}
+
+/// Integrate from `t0` to exactly `t_end` (> t0). `h_proposal` is the step proposed by the previous
+/// call (0 for none) and is updated; `atol_scale` holds the per-component absolute scales, which
+/// are multiplied by the relative tolerance. `observe` sees every accepted step and may stop the
+/// integration (event handling). Returns the end time reached and the state there.
+#[allow(clippy::too_many_arguments)]
+pub fn integrate<const N: usize, S, F>(
+    sys: &S,
+    settings: &SolverSettings,
+    atol_scale: &SVector<f64, N>,
+    t0: f64,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    h_proposal: &mut f64,
+    stats: &mut StepStatistics,
+    mut observe: F,
+) -> Result<(f64, SVector<f64, N>), IntegrationError>
+where
+    S: OdeSystem<N>,
+    F: FnMut(&AcceptedStep<'_, N>) -> Control,
+{
+    let mut t = t0;
+    let mut y = y0;
+    let span = t_end - t0;
+    // A step shorter than this (relative to the time scale) is taken as "arrived".
+    let t_eps = 4.0 * f64::EPSILON * t_end.abs().max(t0.abs()).max(1.0);
+    match settings.method {
+        Method::Rk4 => {
+            let h_fixed = settings.max_step_s;
+            // Integer step count from the interval start: no accumulation of rounding in t.
+            let n_full = (span / h_fixed - 1e-9).ceil().max(1.0) as u64;
+            let h = span / n_full as f64;
+            for k in 0..n_full {
+                let ta = t0 + k as f64 * h;
+                let tb = if k + 1 == n_full {
+                    t_end
+                } else {
+                    t0 + (k + 1) as f64 * h
+                };
+                let y1 = rk4_step(sys, ta, &y, tb - ta);
+                stats.evaluations += 4;
+                stats.accepted += 1;
+                if !y1.iter().all(|v| v.is_finite()) {
+                    return Err(IntegrationError::NonFinite { time_s: tb });
+                }
+                let ctrl = observe(&AcceptedStep {
+                    t0: ta,
+                    y0: &y,
+                    t1: tb,
+                    y1: &y1,
+                });
+                y = y1;
+                t = tb;
+                if let Control::Stop = ctrl {
+                    return Ok((t, y));
+                }
+            }
+            *h_proposal = h_fixed;
+            Ok((t_end, y))
+        }
+        Method::DormandPrince54 => {
+            let rtol = settings.relative_tolerance;
+            let atol = atol_scale * rtol;
+            let h_max = settings.max_step_s;
+            let mut k1 = sys.derivative(t, &y);
+            stats.evaluations += 1;
+            let mut h = if *h_proposal > 0.0 {
+                *h_proposal
+            } else {
+                initial_step(sys, t, &y, &k1, &atol, rtol, h_max, stats)
+            };
+            h = h.min(h_max);
+            loop {
+                let remaining = t_end - t;
+                if remaining <= t_eps {
+                    break;
+                }
+                // Stretch slightly to avoid a sliver step; never beyond t_end.
+                let last = h >= remaining * (1.0 - 1e-10);
+                let h_try = if last { remaining } else { h };
+                let (y1, k7, err_vec) = dopri_step(sys, t, &y, &k1, h_try);
+                stats.evaluations += 6;
+                let err = error_norm(&err_vec, &y, &y1, &atol, rtol);
+                if !err.is_finite() || !y1.iter().all(|v| v.is_finite()) {
+                    stats.rejected += 1;
+                    h = 0.25 * h_try;
+                    if h < t_eps {
+                        return Err(IntegrationError::NonFinite { time_s: t });
+                    }
+                    continue;
+                }
+                if err <= 1.0 {
+                    stats.accepted += 1;
+                    let t1 = if last { t_end } else { t + h_try };
+                    let fac = if err == 0.0 {
+                        5.0
+                    } else {
+                        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                    };
+                    let h_next = (h_try * fac).min(h_max);
+                    let ctrl = observe(&AcceptedStep {
+                        t0: t,
+                        y0: &y,
+                        t1,
+                        y1: &y1,
+                    });
+                    t = t1;
+                    y = y1;
+                    k1 = k7;
+                    // Keep the unclipped proposal for the next interval.
+                    if !last || h_next > h {
+                        h = h_next;
+                    }
+                    if let Control::Stop = ctrl {
+                        *h_proposal = h;
+                        return Ok((t, y));
+                    }
+                    if last {
+                        break;
+                    }
+                } else {
+                    stats.rejected += 1;
+                    h = h_try * (0.9 * err.powf(-0.2)).clamp(0.2, 1.0);
+                    if h < t_eps {
+                        return Err(IntegrationError::StepSizeUnderflow {
+                            time_s: t,
+                            step_s: h,
+                        });
+                    }
+                }
+            }
+            *h_proposal = h;
+            Ok((t_end, y))
+        }
+    }
+}
+
+/// Starting step (Hairer et al., §II.4, "automatic step size selection").
+#[allow(clippy::too_many_arguments)]
+fn initial_step<const N: usize, S: OdeSystem<N>>(
+    sys: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    f0: &SVector<f64, N>,
+    atol: &SVector<f64, N>,
+    rtol: f64,
+    h_max: f64,
+    stats: &mut StepStatistics,
+) -> f64 {
+    let sc = |i: usize| atol[i] + rtol * y[i].abs();
+    let (mut d0, mut d1) = (0.0, 0.0);
+    for i in 0..N {
+        d0 += (y[i] / sc(i)).powi(2);
+        d1 += (f0[i] / sc(i)).powi(2);
+    }
+    d0 = (d0 / N as f64).sqrt();
+    d1 = (d1 / N as f64).sqrt();
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    }
+    .min(h_max);
+    let y1 = y + f0 * h0;
+    let f1 = sys.derivative(t + h0, &y1);
+    stats.evaluations += 1;
+    let mut d2 = 0.0;
+    for i in 0..N {
+        d2 += ((f1[i] - f0[i]) / sc(i)).powi(2);
+    }
+    d2 = (d2 / N as f64).sqrt() / h0;
+    let h1 = if d1.max(d2) <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d1.max(d2)).powf(0.2)
+    };
+    (100.0 * h0).min(h1).min(h_max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector2;
+
+    /// Harmonic oscillator y'' = −ω² y: exact solution cos/sin.
+    struct Oscillator {
+        omega: f64,
+    }
+    impl OdeSystem<2> for Oscillator {
+        fn derivative(&self, _t: f64, y: &Vector2<f64>) -> Vector2<f64> {
+            Vector2::new(y[1], -self.omega * self.omega * y[0])
+        }
+    }
+
+    fn run(method: Method, rtol: f64, h: f64, t_end: f64) -> Vector2<f64> {
+        let sys = Oscillator { omega: 2.0 };
+        let s = SolverSettings {
+            method,
+            relative_tolerance: rtol,
+            max_step_s: h,
+        };
+        let mut hp = 0.0;
+        let mut st = StepStatistics::default();
+        let (t, y) = integrate(
+            &sys,
+            &s,
+            &Vector2::new(1.0, 1.0),
+            0.0,
+            Vector2::new(1.0, 0.0),
+            t_end,
+            &mut hp,
+            &mut st,
+            |_| Control::Continue,
+        )
+        .unwrap();
+        assert_eq!(t, t_end);
+        y
+    }
+
+    #[test]
+    fn dopri_meets_tolerance_on_oscillator() {
+        // Analytic reference: y = cos(2t). Global error should be a small multiple of rtol.
+        let y = run(Method::DormandPrince54, 1e-10, 1.0, 10.0);
+        assert!((y[0] - (20.0f64).cos()).abs() < 1e-8, "{}", y[0]);
+    }
+
+    #[test]
+    fn rk4_is_fourth_order() {
+        // Halving the step must cut the error by ≈ 2⁴ = 16 (order-4 method).
+        let e1 = (run(Method::Rk4, 0.0, 0.02, 2.0)[0] - 4.0f64.cos()).abs();
+        let e2 = (run(Method::Rk4, 0.0, 0.01, 2.0)[0] - 4.0f64.cos()).abs();
+        let ratio = e1 / e2;
+        assert!((14.0..18.0).contains(&ratio), "ratio {ratio}");
+    }
+
+    #[test]
+    fn splitting_an_interval_agrees_to_tolerance() {
+        let sys = Oscillator { omega: 2.0 };
+        let s = SolverSettings {
+            method: Method::DormandPrince54,
+            relative_tolerance: 1e-10,
+            max_step_s: 1.0,
+        };
+        let scale = Vector2::new(1.0, 1.0);
+        let mut st = StepStatistics::default();
+        let mut hp = 0.0;
+        let (_, whole) = integrate(
+            &sys,
+            &s,
+            &scale,
+            0.0,
+            Vector2::new(1.0, 0.0),
+            3.0,
+            &mut hp,
+            &mut st,
+            |_| Control::Continue,
+        )
+        .unwrap();
+        let mut y = Vector2::new(1.0, 0.0);
+        let mut hp = 0.0;
+        for k in 0..300 {
+            let (_, y1) = integrate(
+                &sys,
+                &s,
+                &scale,
+                k as f64 * 0.01,
+                y,
+                (k + 1) as f64 * 0.01,
+                &mut hp,
+                &mut st,
+                |_| Control::Continue,
+            )
+            .unwrap();
+            y = y1;
+        }
+        assert!((whole - y).norm() < 1e-8);
+    }
+}

@@ -1,0 +1,309 @@
+//! Vehicle geometry and mass properties.
+//!
+//! The body is described as an ordered list of axisymmetric [`Segment`]s measured from the nose tip
+//! backwards along the symmetry axis (`s`, metres, `s = 0` at the tip). The thesis vehicle (Ch. 1,
+//! 5.1, 7.1.1) is a sphere-capped cone of half-angle θ_c, tangent to the cap, followed by a
+//! cylindrical afterbody; [`BodyShape::sphere_cone_cylinder`] builds that list. Later segment kinds
+//! (flare, boattail) extend the same list.
+//!
+//! Mass properties default to those of a *homogeneous* body of the given shape, taken about the
+//! body's own centroid, while the aerodynamic moment reference is the stated centre of gravity
+//! `x_cg/L`. This is the thesis's reading (see the errata: a homogeneous sphere-cone-cylinder has its
+//! centroid near 0.58 L, not 0.7 L); both the inertias and the cg are parameters.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// One axisymmetric piece of the body surface, between axial stations `s0_m < s1_m` (metres from
+/// the nose tip).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Segment {
+    /// Spherical nose cap of radius `radius_m` whose pole is the nose tip (`s = 0`); it spans
+    /// `0 ≤ s ≤ s1_m`.
+    SphericalCap { radius_m: f64, s1_m: f64 },
+    /// Conical frustum from radius `r0_m` at `s0_m` to `r1_m` at `s1_m`.
+    Cone {
+        s0_m: f64,
+        r0_m: f64,
+        s1_m: f64,
+        r1_m: f64,
+    },
+    /// Cylinder of radius `radius_m` from `s0_m` to `s1_m`.
+    Cylinder { s0_m: f64, s1_m: f64, radius_m: f64 },
+}
+
+impl Segment {
+    /// Axial extent `(s0, s1)` in metres from the nose tip.
+    pub fn span_m(&self) -> (f64, f64) {
+        match *self {
+            Segment::SphericalCap { s1_m, .. } => (0.0, s1_m),
+            Segment::Cone { s0_m, s1_m, .. } => (s0_m, s1_m),
+            Segment::Cylinder { s0_m, s1_m, .. } => (s0_m, s1_m),
+        }
+    }
+
+    /// Local body radius (m) at axial station `s_m` (clamped to the segment).
+    pub fn radius_at_m(&self, s_m: f64) -> f64 {
+        match *self {
+            Segment::SphericalCap { radius_m, s1_m } => {
+                let s = s_m.clamp(0.0, s1_m);
+                // Sphere centred at s = radius: r² = R² − (R − s)².
+                (radius_m * radius_m - (radius_m - s) * (radius_m - s))
+                    .max(0.0)
+                    .sqrt()
+            }
+            Segment::Cone {
+                s0_m,
+                r0_m,
+                s1_m,
+                r1_m,
+            } => {
+                let s = s_m.clamp(s0_m, s1_m);
+                r0_m + (r1_m - r0_m) * (s - s0_m) / (s1_m - s0_m)
+            }
+            Segment::Cylinder { radius_m, .. } => radius_m,
+        }
+    }
+}
+
+/// Errors in the body description. Each names the parameter, the value and the allowed range.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum GeometryError {
+    #[error("vehicle.cone_half_angle = {value} rad: the nose cone reaches the body radius {cone_length_m:.4} m behind the tip, beyond the body length {length_m:.4} m; increase the cone half-angle or vehicle.length_to_diameter (cone length must not exceed the body length)")]
+    ConeLongerThanBody {
+        value: f64,
+        cone_length_m: f64,
+        length_m: f64,
+    },
+}
+
+/// Sphere-cone-cylinder body, as a segment list plus its defining dimensions.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BodyShape {
+    /// Base (cylinder) diameter d, m. Also the aerodynamic reference length.
+    pub diameter_m: f64,
+    /// Total length L, m.
+    pub length_m: f64,
+    /// Nose radius r_n, m.
+    pub nose_radius_m: f64,
+    /// Cone half-angle θ_c, rad.
+    pub cone_half_angle_rad: f64,
+    /// Segments from the tip backwards; contiguous, ending at `length_m`.
+    pub segments: Vec<Segment>,
+}
+
+impl BodyShape {
+    /// Sphere-capped cone (cap tangent to the cone) with a cylindrical afterbody.
+    ///
+    /// * `diameter_m` — base diameter d (m), `length_to_diameter` — L/d,
+    /// * `nose_radius_ratio` — r_n/r_b (0 gives a sharp cone), `cone_half_angle_rad` — θ_c.
+    ///
+    /// The cap meets the cone at `s_t = r_n (1 − sin θ_c)`, radius `r_n cos θ_c`; the cone reaches
+    /// the base radius at `s_t + (r_b − r_n cos θ_c)/tan θ_c`.
+    pub fn sphere_cone_cylinder(
+        diameter_m: f64,
+        length_to_diameter: f64,
+        nose_radius_ratio: f64,
+        cone_half_angle_rad: f64,
+    ) -> Result<Self, GeometryError> {
+        let rb = 0.5 * diameter_m;
+        let rn = nose_radius_ratio * rb;
+        let length_m = length_to_diameter * diameter_m;
+        let (sin_c, cos_c) = cone_half_angle_rad.sin_cos();
+        let s_t = rn * (1.0 - sin_c);
+        let r_t = rn * cos_c;
+        let s_shoulder = s_t + (rb - r_t) / cone_half_angle_rad.tan();
+        if s_shoulder > length_m {
+            return Err(GeometryError::ConeLongerThanBody {
+                value: cone_half_angle_rad,
+                cone_length_m: s_shoulder,
+                length_m,
+            });
+        }
+        let mut segments = Vec::with_capacity(3);
+        if rn > 0.0 {
+            segments.push(Segment::SphericalCap {
+                radius_m: rn,
+                s1_m: s_t,
+            });
+        }
+        segments.push(Segment::Cone {
+            s0_m: s_t,
+            r0_m: r_t,
+            s1_m: s_shoulder,
+            r1_m: rb,
+        });
+        if length_m > s_shoulder {
+            segments.push(Segment::Cylinder {
+                s0_m: s_shoulder,
+                s1_m: length_m,
+                radius_m: rb,
+            });
+        }
+        Ok(Self {
+            diameter_m,
+            length_m,
+            nose_radius_m: rn,
+            cone_half_angle_rad,
+            segments,
+        })
+    }
+
+    /// Axial station (m from the tip) where the cone meets the cylinder.
+    pub fn shoulder_station_m(&self) -> f64 {
+        self.segments
+            .iter()
+            .find_map(|s| match *s {
+                Segment::Cone { s1_m, .. } => Some(s1_m),
+                _ => None,
+            })
+            .unwrap_or(self.length_m)
+    }
+
+    /// Mass properties of a homogeneous body of this shape and total mass `mass_kg`, about its own
+    /// centroid. Integrated with composite Gauss–Legendre quadrature over thin discs (exact for
+    /// the cone and cylinder, converged to ~1e-12 on the cap).
+    pub fn homogeneous_mass_properties(&self, mass_kg: f64) -> MassProperties {
+        // Gauss–Legendre 5-point nodes/weights on [-1, 1].
+        const X: [f64; 5] = [
+            -0.906_179_845_938_664,
+            -0.538_469_310_105_683,
+            0.0,
+            0.538_469_310_105_683,
+            0.906_179_845_938_664,
+        ];
+        const W: [f64; 5] = [
+            0.236_926_885_056_189,
+            0.478_628_670_499_366,
+            0.568_888_888_888_889,
+            0.478_628_670_499_366,
+            0.236_926_885_056_189,
+        ];
+        let (mut vol, mut first, mut second, mut ix_per_rho) = (0.0, 0.0, 0.0, 0.0);
+        for seg in &self.segments {
+            let (a, b) = seg.span_m();
+            let n = 64;
+            let h = (b - a) / n as f64;
+            for k in 0..n {
+                let lo = a + k as f64 * h;
+                for (x, w) in X.iter().zip(W.iter()) {
+                    let s = lo + 0.5 * h * (x + 1.0);
+                    let r = seg.radius_at_m(s);
+                    let dv = std::f64::consts::PI * r * r * 0.5 * h * w;
+                    vol += dv;
+                    first += dv * s;
+                    // Disc about its own diameter: r²/4 per unit mass, plus s² (parallel axis).
+                    second += dv * (0.25 * r * r + s * s);
+                    ix_per_rho += dv * 0.5 * r * r;
+                }
+            }
+        }
+        let density = mass_kg / vol;
+        let centroid = first / vol;
+        let iy = density * (second - vol * centroid * centroid);
+        MassProperties {
+            mass_kg,
+            inertia_x_kg_m2: density * ix_per_rho,
+            inertia_y_kg_m2: iy,
+            inertia_z_kg_m2: iy,
+            centroid_from_nose_m: centroid,
+            volume_m3: vol,
+        }
+    }
+}
+
+/// Mass and principal inertias (about the centre of mass, body axes).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MassProperties {
+    /// Mass, kg.
+    pub mass_kg: f64,
+    /// Principal inertia about the symmetry (x) axis, kg·m².
+    pub inertia_x_kg_m2: f64,
+    /// Principal inertia about the body y axis, kg·m².
+    pub inertia_y_kg_m2: f64,
+    /// Principal inertia about the body z axis, kg·m².
+    pub inertia_z_kg_m2: f64,
+    /// Centroid of the homogeneous body, m behind the nose tip.
+    pub centroid_from_nose_m: f64,
+    /// Volume, m³.
+    pub volume_m3: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn homogeneous_cylinder_matches_closed_form() {
+        // Reference: solid cylinder, I_x = m r²/2, I_y = m(3r² + L²)/12 (any mechanics text).
+        let body = BodyShape {
+            diameter_m: 1.0,
+            length_m: 4.0,
+            nose_radius_m: 0.0,
+            cone_half_angle_rad: 0.0,
+            segments: vec![Segment::Cylinder {
+                s0_m: 0.0,
+                s1_m: 4.0,
+                radius_m: 0.5,
+            }],
+        };
+        let mp = body.homogeneous_mass_properties(10.0);
+        assert_relative_eq!(mp.inertia_x_kg_m2, 10.0 * 0.25 / 2.0, max_relative = 1e-12);
+        assert_relative_eq!(
+            mp.inertia_y_kg_m2,
+            10.0 * (3.0 * 0.25 + 16.0) / 12.0,
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(mp.centroid_from_nose_m, 2.0, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn sharp_cone_matches_closed_form() {
+        // Reference: solid cone of height h, base radius R: centroid 3h/4 from the apex,
+        // I_x = 3mR²/10, I_y about the centroid = 3m(R²/20 + h²/80).
+        let theta: f64 = 20f64.to_radians();
+        let d = 1.0;
+        let h = 0.5 / theta.tan();
+        let body = BodyShape::sphere_cone_cylinder(d, h / d, 0.0, theta).unwrap();
+        assert_eq!(body.segments.len(), 1);
+        let mp = body.homogeneous_mass_properties(3.0);
+        assert_relative_eq!(mp.centroid_from_nose_m, 0.75 * h, max_relative = 1e-12);
+        assert_relative_eq!(mp.inertia_x_kg_m2, 0.3 * 3.0 * 0.25, max_relative = 1e-12);
+        assert_relative_eq!(
+            mp.inertia_y_kg_m2,
+            3.0 * 3.0 * (0.25 / 20.0 + h * h / 80.0),
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(mp.volume_m3, PI * 0.25 * h / 3.0, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn thesis_body_is_contiguous_and_centroid_near_058() {
+        // Thesis errata: the homogeneous sphere-cone-cylinder has its centroid near 0.58 L.
+        let body = BodyShape::sphere_cone_cylinder(0.65, 10.0, 0.13, 10f64.to_radians()).unwrap();
+        let mut s = 0.0;
+        for seg in &body.segments {
+            let (a, b) = seg.span_m();
+            assert_relative_eq!(a, s, epsilon = 1e-12);
+            s = b;
+        }
+        assert_relative_eq!(s, 6.5, epsilon = 1e-12);
+        let mp = body.homogeneous_mass_properties(2000.0);
+        let xc = mp.centroid_from_nose_m / body.length_m;
+        assert!((0.57..0.60).contains(&xc), "centroid {xc}");
+        // Cap/cone tangency: radii agree at the joint.
+        let (cap, cone) = (body.segments[0], body.segments[1]);
+        let st = cap.span_m().1;
+        assert_relative_eq!(cap.radius_at_m(st), cone.radius_at_m(st), epsilon = 1e-12);
+    }
+
+    #[test]
+    fn cone_longer_than_body_is_rejected_with_names() {
+        let err = BodyShape::sphere_cone_cylinder(0.65, 1.0, 0.13, 5f64.to_radians()).unwrap_err();
+        let msg = err.to_string();
+        assert!(msg.contains("vehicle.cone_half_angle"), "{msg}");
+        assert!(msg.contains("vehicle.length_to_diameter"), "{msg}");
+    }
+}
