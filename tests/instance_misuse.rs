@@ -1,0 +1,371 @@
+//! Misuse of the FMI instance (the safe layer behind every exported `fmi2*` function): each case
+//! checks the returned status *and* the logged message (variable, value, allowed range, or the
+//! function and state), and that the instance is still usable or cleanly in the error state.
+//! The same cases through the real C boundary are in `validation/test_misuse.py`.
+
+use hyperspin::fmi::instance::{deserialize_state, serialize_state, Instance, ModelState, Status};
+use hyperspin::fmi::model_description::guid;
+use hyperspin::fmi::variables::{by_name, VarType};
+
+fn vr(name: &str) -> u32 {
+    by_name(name)
+        .unwrap_or_else(|| panic!("{name}"))
+        .value_reference
+}
+
+fn new_instance() -> Instance {
+    Instance::instantiate("test", true, guid(), Some("file:///tmp/res"), true).unwrap()
+}
+
+fn initialized() -> Instance {
+    let mut i = new_instance();
+    assert_eq!(i.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    i.log.clear();
+    i
+}
+
+fn last_message(i: &mut Instance) -> String {
+    let m = i.log.last().map(|r| r.message.clone()).unwrap_or_default();
+    i.log.clear();
+    m
+}
+
+#[test]
+fn wrong_guid_and_wrong_type_are_refused() {
+    let e = Instance::instantiate("x", true, "{not-the-guid}", None, false).unwrap_err();
+    assert!(
+        e.contains("fmuGUID") && e.contains("{not-the-guid}") && e.contains(guid()),
+        "{e}"
+    );
+    let e = Instance::instantiate("x", false, guid(), None, false).unwrap_err();
+    assert!(e.contains("fmi2CoSimulation"), "{e}");
+    let e = Instance::instantiate("", true, guid(), None, false).unwrap_err();
+    assert!(e.contains("instanceName"), "{e}");
+}
+
+#[test]
+fn nan_and_inf_are_rejected_by_name_and_nothing_changes() {
+    let mut i = new_instance();
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert_eq!(
+            i.set(VarType::Real, &[vr("vehicle.mass")], &[bad]),
+            Status::Error
+        );
+        let m = last_message(&mut i);
+        assert!(
+            m.contains("vehicle.mass") && m.contains("not a finite number"),
+            "{m}"
+        );
+        assert_eq!(
+            i.set(VarType::Real, &[vr("wind.north")], &[bad]),
+            Status::Error
+        );
+        let m = last_message(&mut i);
+        assert!(m.contains("wind.north"), "{m}");
+    }
+    let mut out = [0.0];
+    assert_eq!(i.model_state(), ModelState::Instantiated);
+    i.enter_initialization_mode();
+    assert_eq!(
+        i.get(VarType::Real, &[vr("vehicle.mass")], &mut out),
+        Status::Ok
+    );
+    assert_eq!(out[0], 2000.0, "a rejected set must not change the value");
+}
+
+#[test]
+fn out_of_range_parameters_name_variable_value_and_range() {
+    let mut i = new_instance();
+    assert_eq!(
+        i.set(VarType::Real, &[vr("vehicle.mass")], &[-5.0]),
+        Status::Error
+    );
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("vehicle.mass = -5") && m.contains("[0, inf] kg"),
+        "{m}"
+    );
+    assert_eq!(
+        i.set(VarType::Real, &[vr("vehicle.cg_to_length")], &[1.5]),
+        Status::Error
+    );
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("vehicle.cg_to_length = 1.5") && m.contains("[0.001, 0.999]"),
+        "{m}"
+    );
+    assert_eq!(
+        i.set(VarType::Integer, &[vr("aero.model")], &[7.0]),
+        Status::Error
+    );
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("aero.model = 7") && m.contains("1 linear coefficients"),
+        "{m}"
+    );
+    assert_eq!(
+        i.set(VarType::Integer, &[vr("environment.earth")], &[0.0]),
+        Status::Error
+    );
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("environment.earth = 0") && m.contains("WGS-84"),
+        "{m}"
+    );
+    // Still usable.
+    assert_eq!(
+        i.set(VarType::Real, &[vr("vehicle.mass")], &[10.0]),
+        Status::Ok
+    );
+}
+
+#[test]
+fn zero_mass_is_rejected_at_initialization() {
+    let mut i = new_instance();
+    assert_eq!(
+        i.set(VarType::Real, &[vr("vehicle.mass")], &[0.0]),
+        Status::Ok
+    );
+    i.enter_initialization_mode();
+    assert_eq!(i.exit_initialization_mode(), Status::Error);
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("vehicle.mass = 0") && m.contains("(0, inf) kg"),
+        "{m}"
+    );
+    assert_eq!(i.model_state(), ModelState::InitializationMode);
+    assert_eq!(
+        i.set(VarType::Real, &[vr("vehicle.mass")], &[100.0]),
+        Status::Ok
+    );
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+}
+
+#[test]
+fn cone_longer_than_body_is_rejected_at_initialization_and_recoverable() {
+    let mut i = new_instance();
+    assert_eq!(
+        i.set(VarType::Real, &[vr("vehicle.length_to_diameter")], &[1.0]),
+        Status::Ok
+    );
+    assert_eq!(
+        i.set(VarType::Real, &[vr("vehicle.cone_half_angle")], &[0.0873]),
+        Status::Ok
+    );
+    i.enter_initialization_mode();
+    assert_eq!(i.exit_initialization_mode(), Status::Error);
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("vehicle.cone_half_angle = 0.0873") && m.contains("beyond the body length"),
+        "{m}"
+    );
+    assert_eq!(i.model_state(), ModelState::InitializationMode);
+    assert_eq!(
+        i.set(VarType::Real, &[vr("vehicle.length_to_diameter")], &[10.0]),
+        Status::Ok
+    );
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+}
+
+#[test]
+fn calls_in_the_wrong_state_name_the_function_and_state() {
+    let mut i = new_instance();
+    assert_eq!(i.do_step(0.0, 0.1), Status::Error);
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("fmi2DoStep") && m.contains("Instantiated"),
+        "{m}"
+    );
+    let mut i = initialized();
+    assert_eq!(i.setup_experiment(None, 0.0, None), Status::Error);
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("fmi2SetupExperiment") && m.contains("StepComplete"),
+        "{m}"
+    );
+    assert_eq!(i.exit_initialization_mode(), Status::Error);
+    // The instance is still usable.
+    assert_eq!(i.do_step(0.0, 0.01), Status::Ok);
+}
+
+#[test]
+fn fixed_parameters_are_refused_at_communication_points_tunables_and_inputs_accepted() {
+    let mut i = initialized();
+    assert_eq!(
+        i.set(VarType::Real, &[vr("vehicle.mass")], &[10.0]),
+        Status::Error
+    );
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("vehicle.mass") && m.contains("StepComplete"),
+        "{m}"
+    );
+    assert_eq!(
+        i.set(VarType::Real, &[vr("aero.coeff.cd0")], &[0.2]),
+        Status::Ok
+    );
+    assert_eq!(
+        i.set(VarType::Real, &[vr("wind.north")], &[15.0]),
+        Status::Ok
+    );
+    assert_eq!(
+        i.set(VarType::Real, &[vr("position.altitude")], &[1.0]),
+        Status::Error
+    );
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("position.altitude") && m.contains("output"),
+        "{m}"
+    );
+    assert_eq!(i.do_step(0.0, 0.01), Status::Ok);
+}
+
+#[test]
+fn unknown_value_references_are_errors() {
+    let mut i = initialized();
+    let mut out = [0.0];
+    assert_eq!(i.get(VarType::Real, &[999_999], &mut out), Status::Error);
+    let m = last_message(&mut i);
+    assert!(m.contains("999999"), "{m}");
+    assert_eq!(i.set(VarType::Boolean, &[999_999], &[1.0]), Status::Error);
+    assert_eq!(i.do_step(0.0, 0.01), Status::Ok);
+}
+
+#[test]
+fn bad_step_sizes_and_stop_time_are_errors_that_leave_the_instance_usable() {
+    let mut i = new_instance();
+    i.setup_experiment(None, 0.0, Some(0.05));
+    i.enter_initialization_mode();
+    i.exit_initialization_mode();
+    for h in [0.0, -1.0, f64::NAN] {
+        assert_eq!(i.do_step(0.0, h), Status::Error);
+        let m = last_message(&mut i);
+        assert!(m.contains("communicationStepSize"), "{m}");
+    }
+    assert_eq!(i.do_step(0.5, 0.01), Status::Error);
+    let m = last_message(&mut i);
+    assert!(m.contains("does not match the FMU time"), "{m}");
+    assert_eq!(i.do_step(0.0, 0.1), Status::Error);
+    let m = last_message(&mut i);
+    assert!(m.contains("stop time 0.05"), "{m}");
+    assert_eq!(i.do_step(0.0, 0.05), Status::Ok);
+}
+
+#[test]
+fn divergence_is_an_error_state_never_ok_and_reset_recovers() {
+    let mut i = new_instance();
+    // RK4 with a 1 s step on a statically unstable, fast-spinning vehicle at 10 km/s diverges.
+    i.set(VarType::Integer, &[vr("solver.method")], &[2.0]);
+    i.set(VarType::Real, &[vr("solver.max_step")], &[1.0]);
+    i.set(VarType::Real, &[vr("initial.pitch_rate")], &[50.0]);
+    i.setup_experiment(None, 0.0, None);
+    i.enter_initialization_mode();
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    let mut status = Status::Ok;
+    let mut t = 0.0;
+    for _ in 0..50 {
+        status = i.do_step(t, 1.0);
+        if status != Status::Ok {
+            break;
+        }
+        let mut out = [0.0; 1];
+        i.get(VarType::Real, &[vr("position.altitude")], &mut out);
+        assert!(out[0].is_finite(), "fmi2OK with a non-finite output");
+        t += 1.0;
+    }
+    assert_eq!(status, Status::Error, "the run must diverge");
+    let m = last_message(&mut i);
+    assert!(m.contains("non-finite") || m.contains("divergence"), "{m}");
+    assert_eq!(i.model_state(), ModelState::Error);
+    assert_eq!(i.do_step(t, 1.0), Status::Error);
+    assert_eq!(i.reset(), Status::Ok);
+    assert_eq!(i.model_state(), ModelState::Instantiated);
+}
+
+#[test]
+fn ground_impact_discards_with_terminated_status() {
+    let mut i = new_instance();
+    i.set(VarType::Real, &[vr("initial.altitude")], &[100.0]);
+    i.set(VarType::Real, &[vr("initial.speed")], &[300.0]);
+    i.set(VarType::Real, &[vr("initial.flight_path_angle")], &[-0.5]);
+    i.set(VarType::Real, &[vr("initial.roll_rate")], &[0.0]);
+    i.setup_experiment(None, 0.0, None);
+    i.enter_initialization_mode();
+    i.exit_initialization_mode();
+    assert_eq!(i.do_step(0.0, 10.0), Status::Discard);
+    assert!(i.log.iter().any(|r| r.message.contains("ground impact")));
+    let t_imp = i.last_successful_time().unwrap();
+    // Straight-line estimate: 100 m / (300 m/s · sin 0.5) ≈ 0.695 s (gravity and drag shift it a little).
+    assert!((0.6..0.75).contains(&t_imp), "{t_imp}");
+    assert!(i.terminated().unwrap());
+    let mut out = [0.0; 2];
+    i.get(
+        VarType::Real,
+        &[vr("position.altitude"), vr("time")],
+        &mut out,
+    );
+    assert!(out[0].abs() < 1e-5, "altitude at impact {}", out[0]);
+    assert_eq!(out[1], t_imp);
+    let mut b = [0.0];
+    i.get(VarType::Boolean, &[vr("status.impact")], &mut b);
+    assert_eq!(b[0], 1.0);
+    assert_eq!(i.do_step(t_imp, 0.1), Status::Error);
+    assert_eq!(i.terminate(), Status::Ok);
+}
+
+#[test]
+fn fmu_state_restores_and_serialized_state_replays_bit_identically() {
+    let mut i = initialized();
+    i.do_step(0.0, 0.1);
+    let snap = i.snapshot().unwrap();
+    let bytes = serialize_state(&snap);
+    i.do_step(0.1, 0.2);
+    let mut a = [0.0; 3];
+    let ids = [
+        vr("position.altitude"),
+        vr("rates.q"),
+        vr("attitude.alpha_total"),
+    ];
+    i.get(VarType::Real, &ids, &mut a);
+
+    let mut j = new_instance();
+    let restored = deserialize_state(&bytes).unwrap();
+    assert_eq!(j.restore(&restored), Status::Ok);
+    assert_eq!(j.do_step(0.1, 0.2), Status::Ok);
+    let mut b = [0.0; 3];
+    j.get(VarType::Real, &ids, &mut b);
+    assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
+
+    assert!(deserialize_state(b"garbage").is_err());
+}
+
+#[test]
+fn two_instances_in_two_threads_are_bit_identical_to_sequential() {
+    fn run(alpha: f64) -> Vec<u64> {
+        let mut i = new_instance();
+        i.set(VarType::Real, &[vr("initial.angle_of_attack")], &[alpha]);
+        i.setup_experiment(None, 0.0, None);
+        i.enter_initialization_mode();
+        i.exit_initialization_mode();
+        let mut t = 0.0;
+        let mut trace = Vec::new();
+        for _ in 0..50 {
+            assert_eq!(i.do_step(t, 0.01), Status::Ok);
+            t += 0.01;
+            let mut o = [0.0; 2];
+            i.get(
+                VarType::Real,
+                &[vr("position.altitude"), vr("rates.q")],
+                &mut o,
+            );
+            trace.extend(o.map(f64::to_bits));
+        }
+        trace
+    }
+    let seq = (run(0.01), run(0.03));
+    let a = std::thread::spawn(|| run(0.01));
+    let b = std::thread::spawn(|| run(0.03));
+    assert_eq!((a.join().unwrap(), b.join().unwrap()), seq);
+}
