@@ -532,7 +532,7 @@ impl Instance {
     pub fn do_step(&mut self, tc: f64, h: f64) -> Status {
         let r = (|| -> Res {
             self.check_state(Func::DoStep, "fmi2DoStep")?;
-            if !(h > 0.0) || !h.is_finite() {
+            if !h.is_finite() || h <= 0.0 {
                 return err(format!(
                     "communicationStepSize = {h}: must be finite and > 0"
                 ));

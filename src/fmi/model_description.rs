@@ -115,7 +115,10 @@ pub fn guid() -> &'static str {
 
 /// Units: (name, SI base-unit exponents as XML attributes, display units [(name, factor)] with
 /// display value = factor × value).
-const UNITS: &[(&str, &str, &[(&str, f64)])] = &[
+/// A display unit: (name, factor).
+type DisplayUnit = (&'static str, f64);
+
+const UNITS: &[(&str, &str, &[DisplayUnit])] = &[
     ("1", "", &[]),
     ("s", r#"s="1""#, &[]),
     ("m", r#"m="1""#, &[("km", 0.001)]),
