@@ -6,7 +6,7 @@ use thiserror::Error;
 
 use crate::aero::{AeroChoice, CoefficientModel, LinearCoefficients, Vacuum};
 use crate::dynamics::{
-    c_ei, idx, AttitudeFrame, ExternalInputs, Kinematics, RigidBody, StateVector,
+    c_ei, idx, AttitudeFrame, ExternalInputs, Kinematics, RigidBody, StateVector, STATE_DIM,
 };
 use crate::environment::{AtmosphereModel, EarthModel, Geodetic};
 use crate::integrator::{self, Control, IntegrationError, Method, SolverSettings, StepStatistics};
@@ -216,7 +216,7 @@ pub enum StepOutcome {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunState {
     pub time_s: f64,
-    pub y: [f64; 14],
+    pub y: [f64; STATE_DIM],
     /// Step size proposed by the last adaptive step (0: none yet), s.
     pub h_next_s: f64,
     pub impact: bool,
@@ -622,8 +622,11 @@ impl Simulator {
         };
         let y0 = initial_state(&params, &earth, start_time_s);
         let mut atol_scale = StateVector::from_element(1.0);
-        // Absolute scales: 1 m, 1 m/s, 1 (quaternion), 1 rad/s, 1 rad.
-        atol_scale[idx::SPIN] = 1.0;
+        // Absolute scales: 1 m, 1 m/s, 1 (quaternion), 1 rad/s, 1 rad; 1 mm of nose radius,
+        // 1 g of ablated mass, 1 J of absorbed heat.
+        atol_scale[idx::NOSE_RADIUS] = 1e-3;
+        atol_scale[idx::MASS_LOST_CONVECTIVE] = 1e-3;
+        atol_scale[idx::MASS_LOST_RADIATIVE] = 1e-3;
         let settings = params.solver_settings();
         let tumble = params.tumble_threshold_rad;
         let mut sim = Self {
@@ -877,6 +880,7 @@ fn initial_state(p: &Parameters, earth: &EarthModel, t0: f64) -> StateVector {
     let w = i.body_rates_rad_s;
     y.fixed_rows_mut::<3>(idx::OMEGA)
         .copy_from(&Vector3::new(w[0], w[1], w[2]));
+    y[idx::NOSE_RADIUS] = 0.5 * p.vehicle.nose_radius_ratio * p.vehicle.diameter_m;
     y
 }
 

@@ -14,6 +14,8 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+pub mod table;
+
 /// Flow state seen by an aerodynamic model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AeroInput {
@@ -25,13 +27,25 @@ pub struct AeroInput {
     pub density_kg_m3: f64,
     /// Free-stream speed of sound, m/s.
     pub speed_of_sound_m_s: f64,
+    /// Free-stream static temperature, K.
+    pub temperature_k: f64,
+    /// Current nose radius, m (grows when the nose ablates).
+    pub nose_radius_m: f64,
 }
 
 /// Aerodynamic force (N) and moment about the centre of gravity (N·m), in the frame of the input.
+///
+/// The α̇ (convective time-lag) moment depends on the rate of change of the flow direction, which
+/// depends on the force through the translational acceleration. Models therefore return its gain
+/// separately: the caller adds `alpha_dot_gain_nm_s · ω_α̇` to the moment once the acceleration is
+/// known, with ω_α̇ = (dv̂/dt) × x̂ the angular rate of the flow direction seen from the body
+/// (equal to the pitch rate q for pure pitching on a straight path).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AeroLoads {
     pub force_n: Vector3<f64>,
     pub moment_nm: Vector3<f64>,
+    /// q∞ S d (d/V) C_mα̇, N·m·s (0 for models that lump C_mα̇ into the damping sum).
+    pub alpha_dot_gain_nm_s: f64,
 }
 
 /// An aerodynamic model: flow state in, loads out.
@@ -128,6 +142,7 @@ impl AeroModel for CoefficientModel {
         AeroLoads {
             force_n: force,
             moment_nm: moment,
+            alpha_dot_gain_nm_s: 0.0,
         }
     }
 }
@@ -178,6 +193,8 @@ mod tests {
             angular_velocity_rad_s: w,
             density_kg_m3: 1.2,
             speed_of_sound_m_s: 340.0,
+            temperature_k: 288.15,
+            nose_radius_m: 0.01,
         }
     }
 

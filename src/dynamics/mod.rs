@@ -12,10 +12,14 @@
 //!   φ_s about x from F. Nothing in the right-hand side then oscillates at the spin rate, so the
 //!   step size is set by the nutation/precession and the trajectory, not by p (10³–3·10⁴ rad/s).
 //!
-//! # State vector (14 components, SI)
-//! `[r_I (m, 3), v_I (m/s, 3), q_IF (unit quaternion F→I, scalar first, 4), ω_F (rad/s, 3), φ_s (rad)]`
+//! # State vector (19 components, SI)
+//! `[r_I (m, 3), v_I (m/s, 3), q_IF (unit quaternion F→I, scalar first, 4), ω_F (rad/s, 3), φ_s (rad),
+//!   r_n (m), m_conv (kg), m_rad (kg), Q_conv (J), Q_rad (J)]`
 //! where v_I is the inertial velocity, ω_F the body angular velocity relative to inertial space
-//! resolved in F, and φ_s the body's roll angle relative to F (always 0 when F = B).
+//! resolved in F, φ_s the body's roll angle relative to F (always 0 when F = B), r_n the current nose
+//! radius, m_conv/m_rad the mass ablated by convective/radiative heating and Q_conv/Q_rad the heat
+//! absorbed by the nose (all constant when heating is off). The current mass is m₀ − m_conv − m_rad;
+//! the inertias are held at their initial values (the thesis's mass loss is 0.1 %).
 //!
 //! # Equations
 //! Translational: `dv_I/dt = g(r) + (F_aero + F_control)/m` (Newton in the inertial frame). Expanded in
@@ -35,7 +39,7 @@ use crate::environment::{Atmosphere, AtmosphereModel, AtmosphereSample, EarthMod
 use crate::integrator::OdeSystem;
 
 /// Dimension of the state vector.
-pub const STATE_DIM: usize = 14;
+pub const STATE_DIM: usize = 19;
 /// The state vector.
 pub type StateVector = SVector<f64, STATE_DIM>;
 
@@ -46,6 +50,16 @@ pub mod idx {
     pub const QUAT: usize = 6;
     pub const OMEGA: usize = 10;
     pub const SPIN: usize = 13;
+    /// Nose radius, m.
+    pub const NOSE_RADIUS: usize = 14;
+    /// Mass ablated by convective heating, kg.
+    pub const MASS_LOST_CONVECTIVE: usize = 15;
+    /// Mass ablated by radiative heating, kg.
+    pub const MASS_LOST_RADIATIVE: usize = 16;
+    /// Convective heat absorbed by the nose, J.
+    pub const HEAT_CONVECTIVE: usize = 17;
+    /// Radiative heat absorbed by the nose, J.
+    pub const HEAT_RADIATIVE: usize = 18;
 }
 
 /// Which integration frame F is used for the attitude.
@@ -165,7 +179,38 @@ impl RigidBody {
             angular_velocity_rad_s: y.fixed_rows::<3>(idx::OMEGA).into_owned(),
             density_kg_m3: k.air.density_kg_m3,
             speed_of_sound_m_s: k.air.speed_of_sound_m_s,
+            temperature_k: k.air.temperature_k,
+            nose_radius_m: y[idx::NOSE_RADIUS],
         })
+    }
+
+    /// Current mass, kg (initial mass less the ablated mass).
+    #[inline]
+    pub fn mass(&self, y: &StateVector) -> f64 {
+        self.mass_kg - y[idx::MASS_LOST_CONVECTIVE] - y[idx::MASS_LOST_RADIATIVE]
+    }
+
+    /// ω_α̇ = (dv̂/dt) × x̂ in F: the angular rate of the air-relative flow direction seen from the
+    /// body, from the inertial acceleration `accel_i` (wind held constant over the step).
+    pub fn alpha_dot_rate(
+        &self,
+        k: &Kinematics,
+        y: &StateVector,
+        accel_i: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        let v = k.v_air_f_m_s;
+        let speed = v.norm();
+        if speed <= 0.0 {
+            return Vector3::zeros();
+        }
+        let v_i = y.fixed_rows::<3>(idx::VEL).into_owned();
+        let omega_e = Vector3::new(0.0, 0.0, self.earth.rotation_rate_rad_s);
+        let dv_air_i = accel_i - omega_e.cross(&v_i);
+        let omega = y.fixed_rows::<3>(idx::OMEGA).into_owned();
+        let dv_f = k.q_if.inverse_transform_vector(&dv_air_i) - self.frame_rate(&omega).cross(&v);
+        let vh = v / speed;
+        let dvh = (dv_f - vh * vh.dot(&dv_f)) / speed;
+        dvh.cross(&Vector3::x())
     }
 
     /// Angular velocity of the frame F relative to inertial space, in F.
@@ -185,13 +230,16 @@ impl OdeSystem<STATE_DIM> for RigidBody {
         let fc = self.inputs.control_force_body_n;
         let mc = self.inputs.control_moment_body_nm;
         let force_f = loads.force_n + k.c_fb * Vector3::new(fc[0], fc[1], fc[2]);
-        let moment_f = loads.moment_nm + k.c_fb * Vector3::new(mc[0], mc[1], mc[2]);
+        let mut moment_f = loads.moment_nm + k.c_fb * Vector3::new(mc[0], mc[1], mc[2]);
 
         let r_i = y.fixed_rows::<3>(idx::POS).into_owned();
-        let mut accel_i = k.q_if.transform_vector(&force_f) / self.mass_kg;
+        let mut accel_i = k.q_if.transform_vector(&force_f) / self.mass(y);
         if self.gravity {
             // J2 is symmetric about the polar axis, shared by I and E: evaluate in I directly.
             accel_i += self.earth.gravitation(&r_i);
+        }
+        if loads.alpha_dot_gain_nm_s != 0.0 {
+            moment_f += loads.alpha_dot_gain_nm_s * self.alpha_dot_rate(&k, y, &accel_i);
         }
 
         let omega = y.fixed_rows::<3>(idx::OMEGA).into_owned();

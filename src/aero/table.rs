@@ -1,0 +1,266 @@
+//! Tabulated coefficients: a rectilinear grid over (α_t, Mach, nose radius) with interpolation that is
+//! C¹ in α_t (a natural cubic spline per grid line) and linear in Mach and nose radius. Values are
+//! clamped to the grid edges in Mach and nose radius (the caller reports leaving the grid); α_t
+//! covers [0, π] by construction.
+
+/// A grid axis: strictly increasing node values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    pub nodes: Vec<f64>,
+}
+
+impl Axis {
+    pub fn new(nodes: Vec<f64>) -> Self {
+        assert!(!nodes.is_empty(), "an axis needs at least one node");
+        assert!(
+            nodes.windows(2).all(|w| w[1] > w[0]),
+            "axis nodes must increase strictly"
+        );
+        Self { nodes }
+    }
+
+    /// Evenly spaced nodes from `a` to `b` inclusive.
+    pub fn linspace(a: f64, b: f64, n: usize) -> Self {
+        if n == 1 {
+            return Self::new(vec![a]);
+        }
+        Self::new(
+            (0..n)
+                .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
+                .collect(),
+        )
+    }
+
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// Interval index and fraction for linear interpolation, clamped to the axis.
+    fn locate(&self, x: f64) -> (usize, f64) {
+        let n = self.nodes.len();
+        if n == 1 || x <= self.nodes[0] {
+            return (0, 0.0);
+        }
+        if x >= self.nodes[n - 1] {
+            return (n - 2, 1.0);
+        }
+        let i = self.nodes.partition_point(|&v| v <= x) - 1;
+        let i = i.min(n - 2);
+        (i, (x - self.nodes[i]) / (self.nodes[i + 1] - self.nodes[i]))
+    }
+
+    /// Whether `x` lies within the axis range (inclusive).
+    pub fn contains(&self, x: f64) -> bool {
+        x >= self.nodes[0] && x <= self.nodes[self.nodes.len() - 1]
+    }
+}
+
+/// Symmetry of a coefficient about α_t = 0 and α_t = π, which sets the spline's end conditions:
+/// an even function (C_A, damping derivatives) has zero slope there, an odd one (C_N, C_m, Magnus)
+/// zero curvature.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Parity {
+    Even,
+    Odd,
+}
+
+/// Cubic-spline second derivatives for values `y` at nodes `x`, with end conditions from `parity`
+/// (clamped to zero slope for even, natural for odd).
+fn spline_second_derivatives(x: &[f64], y: &[f64], parity: Parity) -> Vec<f64> {
+    let n = x.len();
+    if n < 3 {
+        return vec![0.0; n];
+    }
+    // Tridiagonal system a_i m_{i-1} + b_i m_i + c_i m_{i+1} = d_i (Thomas algorithm).
+    let (mut a, mut b, mut c, mut d) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    for i in 1..n - 1 {
+        let h0 = x[i] - x[i - 1];
+        let h1 = x[i + 1] - x[i];
+        a[i] = h0 / 6.0;
+        b[i] = (h0 + h1) / 3.0;
+        c[i] = h1 / 6.0;
+        d[i] = (y[i + 1] - y[i]) / h1 - (y[i] - y[i - 1]) / h0;
+    }
+    let (h0, hn) = (x[1] - x[0], x[n - 1] - x[n - 2]);
+    match parity {
+        Parity::Odd => {
+            b[0] = 1.0;
+            b[n - 1] = 1.0;
+        }
+        Parity::Even => {
+            b[0] = h0 / 3.0;
+            c[0] = h0 / 6.0;
+            d[0] = (y[1] - y[0]) / h0;
+            a[n - 1] = hn / 6.0;
+            b[n - 1] = hn / 3.0;
+            d[n - 1] = -(y[n - 1] - y[n - 2]) / hn;
+        }
+    }
+    for i in 1..n {
+        let w = a[i] / b[i - 1];
+        b[i] -= w * c[i - 1];
+        d[i] -= w * d[i - 1];
+    }
+    let mut m = vec![0.0; n];
+    m[n - 1] = d[n - 1] / b[n - 1];
+    for i in (0..n - 1).rev() {
+        m[i] = (d[i] - c[i] * m[i + 1]) / b[i];
+    }
+    m
+}
+
+/// A table of `K` coefficients on (α_t, Mach, nose radius).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoefficientTable<const K: usize> {
+    pub alpha: Axis,
+    pub mach: Axis,
+    pub nose_radius: Axis,
+    /// values[((ir * n_mach) + im) * n_alpha + ia][k]
+    values: Vec<[f64; K]>,
+    /// Spline second derivatives in α, same layout.
+    second: Vec<[f64; K]>,
+}
+
+impl<const K: usize> CoefficientTable<K> {
+    /// Build by evaluating `f(alpha, mach, nose_radius)` at every node.
+    pub fn build(
+        alpha: Axis,
+        mach: Axis,
+        nose_radius: Axis,
+        parity: [Parity; K],
+        mut f: impl FnMut(f64, f64, f64) -> [f64; K],
+    ) -> Self {
+        let (na, nm, nr) = (alpha.len(), mach.len(), nose_radius.len());
+        let mut values = Vec::with_capacity(na * nm * nr);
+        for &r in &nose_radius.nodes {
+            for &m in &mach.nodes {
+                for &a in &alpha.nodes {
+                    values.push(f(a, m, r));
+                }
+            }
+        }
+        let mut second = vec![[0.0; K]; values.len()];
+        for line in 0..nm * nr {
+            let base = line * na;
+            for k in 0..K {
+                let y: Vec<f64> = (0..na).map(|i| values[base + i][k]).collect();
+                let m2 = spline_second_derivatives(&alpha.nodes, &y, parity[k]);
+                for i in 0..na {
+                    second[base + i][k] = m2[i];
+                }
+            }
+        }
+        Self {
+            alpha,
+            mach,
+            nose_radius,
+            values,
+            second,
+        }
+    }
+
+    /// Spline value and α-derivative on one α line.
+    fn along_alpha(&self, line: usize, a: f64) -> ([f64; K], [f64; K]) {
+        let na = self.alpha.len();
+        let base = line * na;
+        let x = &self.alpha.nodes;
+        let mut v = [0.0; K];
+        let mut dv = [0.0; K];
+        if na == 1 {
+            return (self.values[base], dv);
+        }
+        let a = a.clamp(x[0], x[na - 1]);
+        let i = (x.partition_point(|&t| t <= a).max(1) - 1).min(na - 2);
+        let h = x[i + 1] - x[i];
+        let t1 = (x[i + 1] - a) / h;
+        let t2 = (a - x[i]) / h;
+        for k in 0..K {
+            let (y0, y1) = (self.values[base + i][k], self.values[base + i + 1][k]);
+            let (m0, m1) = (self.second[base + i][k], self.second[base + i + 1][k]);
+            v[k] = t1 * y0
+                + t2 * y1
+                + ((t1 * t1 * t1 - t1) * m0 + (t2 * t2 * t2 - t2) * m1) * h * h / 6.0;
+            dv[k] = (y1 - y0) / h
+                + (-(3.0 * t1 * t1 - 1.0) * m0 + (3.0 * t2 * t2 - 1.0) * m1) * h / 6.0;
+        }
+        (v, dv)
+    }
+
+    /// Interpolated values and their α-derivatives at (α_t, Mach, nose radius).
+    pub fn eval(&self, alpha: f64, mach: f64, nose_radius: f64) -> ([f64; K], [f64; K]) {
+        let (im, fm) = self.mach.locate(mach);
+        let (ir, fr) = self.nose_radius.locate(nose_radius);
+        let nm = self.mach.len();
+        let mut v = [0.0; K];
+        let mut dv = [0.0; K];
+        let corners = [
+            (ir, im, (1.0 - fr) * (1.0 - fm)),
+            (ir, im + 1, (1.0 - fr) * fm),
+            (ir + 1, im, fr * (1.0 - fm)),
+            (ir + 1, im + 1, fr * fm),
+        ];
+        for (r, m, w) in corners {
+            if w == 0.0 {
+                continue;
+            }
+            let (r, m) = (r.min(self.nose_radius.len() - 1), m.min(nm - 1));
+            let (cv, cdv) = self.along_alpha(r * nm + m, alpha);
+            for k in 0..K {
+                v[k] += w * cv[k];
+                dv[k] += w * cdv[k];
+            }
+        }
+        (v, dv)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reproduces_nodes_and_cubic_accuracy_in_alpha() {
+        let t = CoefficientTable::<2>::build(
+            Axis::linspace(0.0, std::f64::consts::PI, 61),
+            Axis::new(vec![5.0, 10.0, 20.0]),
+            Axis::new(vec![0.01, 0.02]),
+            [Parity::Odd, Parity::Even],
+            |a, m, r| [a.sin() * m, a.cos() + r],
+        );
+        // At a node: exact.
+        let a0 = t.alpha.nodes[7];
+        let (v, _) = t.eval(a0, 10.0, 0.01);
+        assert!((v[0] - a0.sin() * 10.0).abs() < 1e-12);
+        // Between nodes (h = 3°): cubic-spline error ≈ (5/384) h⁴ max|f⁗| ≈ 1.5e-6 of the amplitude
+        // (de Boor, *A Practical Guide to Splines*), derivative error O(h³); the parity end
+        // conditions are exact for sin (odd) and cos (even), so no boundary layer.
+        for k in 0..200 {
+            let a = 0.1 + k as f64 * 0.015;
+            let (v, dv) = t.eval(a, 15.0, 0.015);
+            assert!((v[0] - 15.0 * a.sin()).abs() < 2e-5, "{a}");
+            assert!((dv[0] - 15.0 * a.cos()).abs() < 2e-3, "{a}");
+            assert!((v[1] - (a.cos() + 0.015)).abs() < 2e-5);
+        }
+    }
+
+    #[test]
+    fn interpolant_is_c1_in_alpha_across_nodes() {
+        let t = CoefficientTable::<1>::build(
+            Axis::linspace(0.0, 1.0, 11),
+            Axis::new(vec![1.0]),
+            Axis::new(vec![1.0]),
+            [Parity::Odd],
+            |a, _, _| [(3.0 * a).exp()],
+        );
+        for i in 1..10 {
+            let x = t.alpha.nodes[i];
+            let (_, dl) = t.eval(x - 1e-9, 1.0, 1.0);
+            let (_, dr) = t.eval(x + 1e-9, 1.0, 1.0);
+            assert!((dl[0] - dr[0]).abs() < 1e-6, "derivative jump at node {i}");
+        }
+    }
+}
