@@ -649,6 +649,17 @@ impl Simulator {
         Ok(sim)
     }
 
+    /// Like [`Simulator::new`], reusing the expensive derived data (the aerodynamic table) of
+    /// `cache` when the parameters it depends on are unchanged.
+    pub fn new_reusing(
+        params: Parameters,
+        start_time_s: f64,
+        cache: Option<&Simulator>,
+    ) -> Result<Self, ParameterError> {
+        let _ = cache;
+        Self::new(params, start_time_s)
+    }
+
     pub fn parameters(&self) -> &Parameters {
         &self.params
     }

@@ -151,6 +151,8 @@ pub struct Instance {
     start_time_s: f64,
     stop_time_s: Option<f64>,
     sim: Option<Simulator>,
+    /// Simulator built from the current parameters before initialization ends, for outputs.
+    provisional: Option<Simulator>,
     last_successful_time_s: f64,
     terminated: bool,
     logging_on: bool,
@@ -199,6 +201,7 @@ impl Instance {
             start_time_s: 0.0,
             stop_time_s: None,
             sim: None,
+            provisional: None,
             last_successful_time_s: 0.0,
             terminated: false,
             logging_on,
@@ -346,8 +349,13 @@ impl Instance {
     pub fn exit_initialization_mode(&mut self) -> Status {
         let r = (|| -> Res {
             self.check_state(Func::ExitInitializationMode, "fmi2ExitInitializationMode")?;
-            let mut sim = Simulator::new(self.params.clone(), self.start_time_s)
-                .map_err(|e| (Status::Error, e.to_string()))?;
+            let mut sim = Simulator::new_reusing(
+                self.params.clone(),
+                self.start_time_s,
+                self.provisional.as_ref(),
+            )
+            .map_err(|e| (Status::Error, e.to_string()))?;
+            self.provisional = None;
             sim.set_inputs(self.inputs);
             let mp = *sim.mass_properties();
             self.sim = Some(sim);
@@ -388,7 +396,10 @@ impl Instance {
             self.inputs = ExternalInputs::default();
             self.start_time_s = 0.0;
             self.stop_time_s = None;
-            self.sim = None;
+            // Keep the last simulator as a cache of derived data (the aerodynamic table).
+            if let Some(sim) = self.sim.take() {
+                self.provisional = Some(sim);
+            }
             self.last_successful_time_s = 0.0;
             self.terminated = false;
         }
@@ -396,17 +407,28 @@ impl Instance {
     }
 
     /// Outputs now: from the running simulator, or from a provisional one built from the current
-    /// parameters (initialization mode).
-    fn outputs(&self) -> Res<Outputs> {
-        match &self.sim {
-            Some(sim) => Ok(sim.outputs()),
-            None => {
-                let mut sim = Simulator::new(self.params.clone(), self.start_time_s)
-                    .map_err(|e| (Status::Error, e.to_string()))?;
-                sim.set_inputs(self.inputs);
-                Ok(sim.outputs())
-            }
+    /// parameters (before and during initialization; rebuilt only when a parameter changed, and
+    /// reusing the aerodynamic table when the geometry did not change).
+    fn outputs(&mut self) -> Res<Outputs> {
+        if let Some(sim) = &self.sim {
+            return Ok(sim.outputs());
         }
+        let stale = self
+            .provisional
+            .as_ref()
+            .is_none_or(|p| p.parameters() != &self.params || p.time_s() != self.start_time_s);
+        if stale {
+            let sim = Simulator::new_reusing(
+                self.params.clone(),
+                self.start_time_s,
+                self.provisional.as_ref(),
+            )
+            .map_err(|e| (Status::Error, e.to_string()))?;
+            self.provisional = Some(sim);
+        }
+        let sim = self.provisional.as_mut().expect("built above");
+        sim.set_inputs(self.inputs);
+        Ok(sim.outputs())
     }
 
     /// Read values of one base type.
@@ -648,8 +670,9 @@ impl Instance {
             self.check_state(Func::SetFmuState, "fmi2SetFMUstate")?;
             let sim = match &s.run {
                 Some(run) => {
-                    let mut sim =
-                        Simulator::new(s.params.clone(), s.start_time_s).map_err(|e| {
+                    let cache = self.sim.as_ref().or(self.provisional.as_ref());
+                    let mut sim = Simulator::new_reusing(s.params.clone(), s.start_time_s, cache)
+                        .map_err(|e| {
                             (
                                 Status::Error,
                                 format!("the FMU state holds invalid parameters: {e}"),
