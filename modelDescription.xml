@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{163f9c20-a0fa-b6a7-51d0-069932fe61d4}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{fd5e4c5f-a05e-302e-9a68-f1733ac950cd}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HyperSpin" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -387,10 +387,54 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 84 -->
+    <ScalarVariable name="aero.ca" valueReference="76" description="Axial-force coefficient C_A (positive rearward; reference area pi d^2/4)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="aero.cn" valueReference="77" description="Normal-force coefficient C_N in the plane of the total angle of attack (positive away from the windward side)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="aero.cm" valueReference="78" description="Pitching-moment coefficient C_m about the cg in the plane of the total angle of attack (positive nose-up, i.e. increasing alpha_total; reference length d)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="aero.cn_alpha" valueReference="79" description="Normal-force derivative dC_N/dalpha at the current state, per rad" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="aero.cm_alpha" valueReference="80" description="Pitching-moment derivative dC_m/dalpha about the cg, per rad (positive: statically unstable)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="aero.cm_q" valueReference="81" description="Pitch-damping derivative C_mq, per unit q d/V" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="aero.cm_alphadot" valueReference="82" description="Convective time-lag derivative C_m,alphadot, per unit alphadot d/V" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="aero.cm_damping" valueReference="83" description="Damping sum C_mq + C_m,alphadot, per unit rate d/V (thesis Fig. 12 C_m,thetadot uses rate d/U: same thing for U = V)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="aero.cy_p_alpha" valueReference="84" description="Magnus FORCE coefficient (thesis C_Yp,alpha; McCoy C_Np,alpha): F = qbar S (p d/V) C sin(alpha_total) along v x x_body / |v x x_body|; negative for the classical direction" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="aero.cn_p_alpha" valueReference="85" description="Magnus MOMENT coefficient about the cg (thesis C_Np,alpha; McCoy C_Mp,alpha): M = qbar S d (p d/V) C sin(alpha_total) along the crossflow direction" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="aero.x_cp" valueReference="86" description="Centre of pressure of the normal force, behind the nose tip: x_cg - C_m d / C_N" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 95 -->
     <ScalarVariable name="status.impact" valueReference="3" description="True once the vehicle has reached the ground (altitude 0); the step that hits it ends there with fmi2Discard" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 96 -->
     <ScalarVariable name="status.tumbling" valueReference="4" description="True once the total angle of attack has exceeded analysis.tumble_threshold (latched)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
@@ -429,6 +473,17 @@
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="54"/>
@@ -463,6 +518,17 @@
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

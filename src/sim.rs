@@ -253,6 +253,8 @@ pub struct Outputs {
     pub aero_force_body_n: [f64; 3],
     /// Aerodynamic moment about the cg in body axes, N·m.
     pub aero_moment_body_nm: [f64; 3],
+    /// Aerodynamic coefficients at this state.
+    pub coefficients: crate::aero::AeroCoefficients,
     pub impact: bool,
     pub tumbling: bool,
 }
@@ -526,6 +528,9 @@ impl Parameters {
             _ => AeroChoice::Coefficients(CoefficientModel {
                 coefficients: self.aero.coefficients,
                 reference_length_m: self.vehicle.diameter_m,
+                cg_from_nose_m: self.vehicle.cg_to_length
+                    * self.vehicle.length_to_diameter
+                    * self.vehicle.diameter_m,
             }),
         }
     }
@@ -952,6 +957,7 @@ fn compute_outputs(
         speed_of_sound_m_s: k.air.speed_of_sound_m_s,
         aero_force_body_n: f_b.into(),
         aero_moment_body_nm: m_b.into(),
+        coefficients: crate::aero::AeroModel::coefficients(&body.aero, &body.aero_input(k, y)),
         impact: st.impact,
         tumbling: st.tumbling,
     }

@@ -48,10 +48,55 @@ pub struct AeroLoads {
     pub alpha_dot_gain_nm_s: f64,
 }
 
+/// Aerodynamic coefficients at a flow state, for outputs and stability analysis.
+///
+/// Plane of the total angle of attack; reference area π d²/4, length d, rates × d/V. C_A is positive
+/// rearward, C_N positive away from the windward side, C_m about the cg positive nose-up (increasing
+/// α_t; C_mα > 0 is statically unstable). Magnus: force F = q∞ S (p d/V) C_Npα sin α_t along
+/// (v̂ × x̂)/|v̂ × x̂| and moment M = q∞ S d (p d/V) C_Mpα sin α_t along the crossflow direction
+/// (McCoy naming; the thesis calls the force C_Ypα and the moment C_Npα, normalised by p d/(2V) and α).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AeroCoefficients {
+    pub ca: f64,
+    pub cn: f64,
+    pub cm: f64,
+    pub cn_alpha: f64,
+    pub cm_alpha: f64,
+    pub cm_q: f64,
+    pub cm_alphadot: f64,
+    pub magnus_force: f64,
+    pub magnus_moment: f64,
+    pub cl_p: f64,
+    /// Centre of pressure of the normal force, m behind the nose tip (at the cg when C_N = 0).
+    pub x_cp_m: f64,
+}
+
 /// An aerodynamic model: flow state in, loads out.
 pub trait AeroModel {
     /// Loads for the given flow state. Must be finite for finite inputs, including V = 0.
     fn loads(&self, input: &AeroInput) -> AeroLoads;
+    /// Coefficients at the given flow state (same conventions as [`AeroCoefficients`]).
+    fn coefficients(&self, input: &AeroInput) -> AeroCoefficients;
+}
+
+/// Unit vectors of the α_t plane for an air velocity in an x-axial frame: (v̂, crossflow direction
+/// e_v = unit(v̂ − (v̂·x̂)x̂), overturning direction e_m = unit(v̂ × x̂), sin α_t, cos α_t).
+/// At α_t = 0 the plane is undefined; e_v, e_m are then zero.
+pub fn incidence_frame(v: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>, f64, f64) {
+    let speed = v.norm();
+    if speed <= 0.0 {
+        return (Vector3::x(), Vector3::zeros(), Vector3::zeros(), 0.0, 1.0);
+    }
+    let vh = v / speed;
+    let cross = Vector3::new(0.0, vh.y, vh.z);
+    let sin_a = cross.norm();
+    if sin_a <= 0.0 {
+        return (vh, Vector3::zeros(), Vector3::zeros(), 0.0, vh.x);
+    }
+    let e_v = cross / sin_a;
+    // v̂ × x̂ = (0, v_z, −v_y)
+    let e_m = Vector3::new(0.0, vh.z, -vh.y) / sin_a;
+    (vh, e_v, e_m, sin_a, vh.x)
 }
 
 /// No aerodynamics (vacuum): zero loads.
@@ -61,6 +106,9 @@ pub struct Vacuum;
 impl AeroModel for Vacuum {
     fn loads(&self, _input: &AeroInput) -> AeroLoads {
         AeroLoads::default()
+    }
+    fn coefficients(&self, _input: &AeroInput) -> AeroCoefficients {
+        AeroCoefficients::default()
     }
 }
 
@@ -105,6 +153,8 @@ pub struct CoefficientModel {
     pub coefficients: LinearCoefficients,
     /// Reference length d (m); the reference area is π d²/4.
     pub reference_length_m: f64,
+    /// Centre of gravity, m behind the nose tip (only for reporting the centre of pressure).
+    pub cg_from_nose_m: f64,
 }
 
 impl AeroModel for CoefficientModel {
@@ -145,6 +195,34 @@ impl AeroModel for CoefficientModel {
             alpha_dot_gain_nm_s: 0.0,
         }
     }
+
+    fn coefficients(&self, input: &AeroInput) -> AeroCoefficients {
+        let c = &self.coefficients;
+        let (_, _, _, sin_a, cos_a) = incidence_frame(&input.velocity_air_m_s);
+        // Body-axis resolution of drag along v̂ and lift along x̂ − (x̂·v̂)v̂ (unit dynamic pressure).
+        let cd = c.cd0 + c.cd_alpha2 * sin_a * sin_a;
+        let ca = cd * cos_a - c.cl_alpha * sin_a * sin_a;
+        let cn = cd * sin_a + c.cl_alpha * sin_a * cos_a;
+        let cm = c.cm_alpha * sin_a;
+        let d = self.reference_length_m;
+        AeroCoefficients {
+            ca,
+            cn,
+            cm,
+            cn_alpha: c.cl_alpha + c.cd0,
+            cm_alpha: c.cm_alpha,
+            cm_q: c.cm_damping,
+            cm_alphadot: 0.0,
+            magnus_force: c.cn_p_alpha,
+            magnus_moment: c.cm_p_alpha,
+            cl_p: c.cl_p,
+            x_cp_m: if cn != 0.0 {
+                self.cg_from_nose_m - cm * d / cn
+            } else {
+                self.cg_from_nose_m - c.cm_alpha * d / (c.cl_alpha + c.cd0)
+            },
+        }
+    }
 }
 
 /// The aerodynamic model selected for a run (the `aero.model` enumeration).
@@ -162,6 +240,12 @@ impl AeroModel for AeroChoice {
         match self {
             AeroChoice::None(m) => m.loads(input),
             AeroChoice::Coefficients(m) => m.loads(input),
+        }
+    }
+    fn coefficients(&self, input: &AeroInput) -> AeroCoefficients {
+        match self {
+            AeroChoice::None(m) => m.coefficients(input),
+            AeroChoice::Coefficients(m) => m.coefficients(input),
         }
     }
 }
@@ -184,6 +268,7 @@ mod tests {
                 cl_p: -0.01,
             },
             reference_length_m: 0.1,
+            cg_from_nose_m: 0.5,
         }
     }
 

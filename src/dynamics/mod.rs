@@ -174,14 +174,19 @@ impl RigidBody {
 
     /// Aerodynamic loads (in F) for a state whose kinematics are known.
     pub fn aero_loads(&self, k: &Kinematics, y: &StateVector) -> AeroLoads {
-        self.aero.loads(&AeroInput {
+        self.aero.loads(&self.aero_input(k, y))
+    }
+
+    /// The flow state seen by the aerodynamic model.
+    pub fn aero_input(&self, k: &Kinematics, y: &StateVector) -> AeroInput {
+        AeroInput {
             velocity_air_m_s: k.v_air_f_m_s,
             angular_velocity_rad_s: y.fixed_rows::<3>(idx::OMEGA).into_owned(),
             density_kg_m3: k.air.density_kg_m3,
             speed_of_sound_m_s: k.air.speed_of_sound_m_s,
             temperature_k: k.air.temperature_k,
             nose_radius_m: y[idx::NOSE_RADIUS],
-        })
+        }
     }
 
     /// Current mass, kg (initial mass less the ablated mass).

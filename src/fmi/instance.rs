@@ -673,11 +673,11 @@ impl Instance {
                     let cache = self.sim.as_ref().or(self.provisional.as_ref());
                     let mut sim = Simulator::new_reusing(s.params.clone(), s.start_time_s, cache)
                         .map_err(|e| {
-                            (
-                                Status::Error,
-                                format!("the FMU state holds invalid parameters: {e}"),
-                            )
-                        })?;
+                        (
+                            Status::Error,
+                            format!("the FMU state holds invalid parameters: {e}"),
+                        )
+                    })?;
                     sim.set_inputs(s.inputs);
                     sim.set_state(run.clone());
                     Some(sim)

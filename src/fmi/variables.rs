@@ -891,6 +891,42 @@ fn build() -> Vec<Variable> {
         "Aerodynamic moment about the cg, body z axis",
         |o| o.aero_moment_body_nm[2],
     );
+    t.output(
+        "aero.ca",
+        "1",
+        "Axial-force coefficient C_A (positive rearward; reference area pi d^2/4)",
+        |o| o.coefficients.ca,
+    );
+    t.output("aero.cn", "1", "Normal-force coefficient C_N in the plane of the total angle of attack (positive away from the windward side)", |o| o.coefficients.cn);
+    t.output("aero.cm", "1", "Pitching-moment coefficient C_m about the cg in the plane of the total angle of attack (positive nose-up, i.e. increasing alpha_total; reference length d)", |o| o.coefficients.cm);
+    t.output(
+        "aero.cn_alpha",
+        "1",
+        "Normal-force derivative dC_N/dalpha at the current state, per rad",
+        |o| o.coefficients.cn_alpha,
+    );
+    t.output("aero.cm_alpha", "1", "Pitching-moment derivative dC_m/dalpha about the cg, per rad (positive: statically unstable)", |o| o.coefficients.cm_alpha);
+    t.output(
+        "aero.cm_q",
+        "1",
+        "Pitch-damping derivative C_mq, per unit q d/V",
+        |o| o.coefficients.cm_q,
+    );
+    t.output(
+        "aero.cm_alphadot",
+        "1",
+        "Convective time-lag derivative C_m,alphadot, per unit alphadot d/V",
+        |o| o.coefficients.cm_alphadot,
+    );
+    t.output("aero.cm_damping", "1", "Damping sum C_mq + C_m,alphadot, per unit rate d/V (thesis Fig. 12 C_m,thetadot uses rate d/U: same thing for U = V)", |o| o.coefficients.cm_q + o.coefficients.cm_alphadot);
+    t.output("aero.cy_p_alpha", "1", "Magnus FORCE coefficient (thesis C_Yp,alpha; McCoy C_Np,alpha): F = qbar S (p d/V) C sin(alpha_total) along v x x_body / |v x x_body|; negative for the classical direction", |o| o.coefficients.magnus_force);
+    t.output("aero.cn_p_alpha", "1", "Magnus MOMENT coefficient about the cg (thesis C_Np,alpha; McCoy C_Mp,alpha): M = qbar S d (p d/V) C sin(alpha_total) along the crossflow direction", |o| o.coefficients.magnus_moment);
+    t.output(
+        "aero.x_cp",
+        "m",
+        "Centre of pressure of the normal force, behind the nose tip: x_cg - C_m d / C_N",
+        |o| o.coefficients.x_cp_m,
+    );
     t.status("status.impact", "True once the vehicle has reached the ground (altitude 0); the step that hits it ends there with fmi2Discard", |o| b(o.impact));
     t.status(
         "status.tumbling",
