@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{fd5e4c5f-a05e-302e-9a68-f1733ac950cd}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{e945a71c-47a3-e385-40ad-cd999dda6457}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HyperSpin" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -44,6 +44,25 @@
     <Unit name="rad/s">
       <BaseUnit rad="1" s="-1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="W/m2">
+      <BaseUnit kg="1" s="-3"/>
+      <DisplayUnit name="kW/cm2" factor="1E-7"/>
+    </Unit>
+    <Unit name="J/kg">
+      <BaseUnit m="2" s="-2"/>
+      <DisplayUnit name="MJ/kg" factor="1E-6"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="MJ" factor="1E-6"/>
+    </Unit>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+      <DisplayUnit name="1/cm" factor="0.01"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -227,228 +246,316 @@
       <Real unit="s" min="1E-9" max="1000.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="analysis.tumble_threshold" valueReference="36" description="status.tumbling latches true once the total angle of attack exceeds this" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="1E-6" max="3.141592653589793" start="0.5235987755982988"/>
+    <ScalarVariable name="analysis.tumble_threshold" valueReference="36" description="status.tumbling latches true once the total angle of attack exceeds this (default 90 deg: the vehicle is flying sideways or backwards)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="1E-6" max="3.141592653589793" start="1.5707963267948966"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="wind.north" valueReference="37" description="Wind velocity relative to the Earth, north component (NED)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="thermal.ablation" valueReference="3" description="True: the graphite nose ablates (blowing, mass loss at the tip, shape-preserving recession: r_n grows); false: a non-ablating hot wall" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="wind.east" valueReference="38" description="Wind velocity relative to the Earth, east component (NED)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="thermal.radiation" valueReference="4" description="True: shock-layer radiation (thesis 5.2.1-5.2.3) heats and ablates the nose" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="wind.down" valueReference="39" description="Wind velocity relative to the Earth, down component (NED)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="thermal.wall_temperature" valueReference="37" description="Wall (ablation) temperature T_w in the hot-wall Tauber form (5.1.1) and in 5.2.1; thesis: about 4000 K. Must be below the post-shock temperature at a hypersonic launch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="1.0" max="20000.0" start="4000.0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="control.force_x" valueReference="40" description="External control force, body x axis (through the cg)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="thermal.heat_of_ablation" valueReference="38" description="Heat of ablation of the nose material; default graphite sublimation to C(g), 59.7 MJ/kg (effective values for C3-dominated vapour 20-60 MJ/kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J/kg" min="1.0" max="1000000000.0" start="59700000.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="control.force_y" valueReference="41" description="External control force, body y axis (through the cg)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="thermal.nose_density" valueReference="39" description="Density of the nose material (bulk graphite 1800 kg/m3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1.0" max="30000.0" start="1800.0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="control.force_z" valueReference="42" description="External control force, body z axis (through the cg)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="thermal.emissivity" valueReference="40" description="Grey-wall emissivity (= absorptivity) of the nose in 5.2.1 (graphite 0.85-0.9)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.85"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="control.moment_x" valueReference="43" description="External control moment about the cg, body x axis" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="thermal.chemistry_enthalpy_ratio" valueReference="41" description="Chemistry term Delta H_c / H_e of the Putz-Bartlett blowing correction (5.1.6); 0: no correction (the thesis gives no value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="control.moment_y" valueReference="44" description="External control moment about the cg, body y axis" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="thermal.opacity_reference" valueReference="42" description="Reference absorption coefficient alpha_r of the Park-Bowen opacity correlation (5.2.2) at sea-level ambient conditions; thesis 0.16 1/cm" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0.0" max="1000000.0" start="16.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="control.moment_z" valueReference="45" description="External control moment about the cg, body z axis" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="wind.north" valueReference="43" description="Wind velocity relative to the Earth, north component (NED)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="position.altitude" valueReference="46" description="Altitude above the reference surface (WGS-84 ellipsoid or sphere)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="wind.east" valueReference="44" description="Wind velocity relative to the Earth, east component (NED)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="position.latitude" valueReference="47" description="Latitude (geodetic on WGS-84, geocentric on the sphere)" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="wind.down" valueReference="45" description="Wind velocity relative to the Earth, down component (NED)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="position.longitude" valueReference="48" description="Longitude, east positive" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="control.force_x" valueReference="46" description="External control force, body x axis (through the cg)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="velocity.airspeed" valueReference="49" description="Speed relative to the air" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="control.force_y" valueReference="47" description="External control force, body y axis (through the cg)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="velocity.mach" valueReference="50" description="Mach number (airspeed over local speed of sound)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="control.force_z" valueReference="48" description="External control force, body z axis (through the cg)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="velocity.dynamic_pressure" valueReference="51" description="Dynamic pressure 0.5 rho V^2 (air-relative)" causality="output" variability="continuous">
-      <Real unit="Pa"/>
+    <ScalarVariable name="control.moment_x" valueReference="49" description="External control moment about the cg, body x axis" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="velocity.flight_path_angle" valueReference="52" description="Flight-path angle of the Earth-relative velocity above the local horizontal" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="control.moment_y" valueReference="50" description="External control moment about the cg, body y axis" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="velocity.heading" valueReference="53" description="Heading of the Earth-relative velocity, clockwise from north" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="control.moment_z" valueReference="51" description="External control moment about the cg, body z axis" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="velocity.north" valueReference="54" description="Earth-relative velocity, north (NED)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="position.altitude" valueReference="52" description="Altitude above the reference surface (WGS-84 ellipsoid or sphere)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="velocity.east" valueReference="55" description="Earth-relative velocity, east (NED)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="position.latitude" valueReference="53" description="Latitude (geodetic on WGS-84, geocentric on the sphere)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="velocity.down" valueReference="56" description="Earth-relative velocity, down (NED)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="position.longitude" valueReference="54" description="Longitude, east positive" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="attitude.phi" valueReference="57" description="Roll Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="velocity.airspeed" valueReference="55" description="Speed relative to the air" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="attitude.theta" valueReference="58" description="Pitch Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="velocity.mach" valueReference="56" description="Mach number (airspeed over local speed of sound)" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="attitude.psi" valueReference="59" description="Yaw Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="velocity.dynamic_pressure" valueReference="57" description="Dynamic pressure 0.5 rho V^2 (air-relative)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="attitude.alpha" valueReference="60" description="Angle of attack atan2(w, u) of the air-relative velocity in body axes" causality="output" variability="continuous">
+    <ScalarVariable name="velocity.flight_path_angle" valueReference="58" description="Flight-path angle of the Earth-relative velocity above the local horizontal" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="attitude.beta" valueReference="61" description="Sideslip asin(v/V) of the air-relative velocity in body axes" causality="output" variability="continuous">
+    <ScalarVariable name="velocity.heading" valueReference="59" description="Heading of the Earth-relative velocity, clockwise from north" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="attitude.alpha_total" valueReference="62" description="Total angle of attack between the body axis and the air-relative velocity" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="rates.p" valueReference="63" description="Body rate about x, relative to inertial space, body axes" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="rates.q" valueReference="64" description="Body rate about y, relative to inertial space, body axes" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="rates.r" valueReference="65" description="Body rate about z, relative to inertial space, body axes" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="atmosphere.density" valueReference="66" description="Free-stream air density" causality="output" variability="continuous">
-      <Real unit="kg/m3"/>
-    </ScalarVariable>
-    <!-- index 75 -->
-    <ScalarVariable name="atmosphere.temperature" valueReference="67" description="Free-stream air temperature" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <!-- index 76 -->
-    <ScalarVariable name="atmosphere.pressure" valueReference="68" description="Free-stream static pressure" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <!-- index 77 -->
-    <ScalarVariable name="atmosphere.speed_of_sound" valueReference="69" description="Free-stream speed of sound" causality="output" variability="continuous">
+    <ScalarVariable name="velocity.north" valueReference="60" description="Earth-relative velocity, north (NED)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="velocity.east" valueReference="61" description="Earth-relative velocity, east (NED)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="velocity.down" valueReference="62" description="Earth-relative velocity, down (NED)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="attitude.phi" valueReference="63" description="Roll Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="attitude.theta" valueReference="64" description="Pitch Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="attitude.psi" valueReference="65" description="Yaw Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="attitude.alpha" valueReference="66" description="Angle of attack atan2(w, u) of the air-relative velocity in body axes" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="attitude.beta" valueReference="67" description="Sideslip asin(v/V) of the air-relative velocity in body axes" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="aero.force_x" valueReference="70" description="Aerodynamic force, body x axis" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="attitude.alpha_total" valueReference="68" description="Total angle of attack between the body axis and the air-relative velocity" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="aero.force_y" valueReference="71" description="Aerodynamic force, body y axis" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="rates.p" valueReference="69" description="Body rate about x, relative to inertial space, body axes" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="aero.force_z" valueReference="72" description="Aerodynamic force, body z axis" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="rates.q" valueReference="70" description="Body rate about y, relative to inertial space, body axes" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="aero.moment_x" valueReference="73" description="Aerodynamic moment about the cg, body x axis" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="rates.r" valueReference="71" description="Body rate about z, relative to inertial space, body axes" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="aero.moment_y" valueReference="74" description="Aerodynamic moment about the cg, body y axis" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="atmosphere.density" valueReference="72" description="Free-stream air density" causality="output" variability="continuous">
+      <Real unit="kg/m3"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="aero.moment_z" valueReference="75" description="Aerodynamic moment about the cg, body z axis" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="atmosphere.temperature" valueReference="73" description="Free-stream air temperature" causality="output" variability="continuous">
+      <Real unit="K"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="aero.ca" valueReference="76" description="Axial-force coefficient C_A (positive rearward; reference area pi d^2/4)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="atmosphere.pressure" valueReference="74" description="Free-stream static pressure" causality="output" variability="continuous">
+      <Real unit="Pa"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="aero.cn" valueReference="77" description="Normal-force coefficient C_N in the plane of the total angle of attack (positive away from the windward side)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="atmosphere.speed_of_sound" valueReference="75" description="Free-stream speed of sound" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="aero.cm" valueReference="78" description="Pitching-moment coefficient C_m about the cg in the plane of the total angle of attack (positive nose-up, i.e. increasing alpha_total; reference length d)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.force_x" valueReference="76" description="Aerodynamic force, body x axis" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="aero.cn_alpha" valueReference="79" description="Normal-force derivative dC_N/dalpha at the current state, per rad" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.force_y" valueReference="77" description="Aerodynamic force, body y axis" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="aero.cm_alpha" valueReference="80" description="Pitching-moment derivative dC_m/dalpha about the cg, per rad (positive: statically unstable)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.force_z" valueReference="78" description="Aerodynamic force, body z axis" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="aero.cm_q" valueReference="81" description="Pitch-damping derivative C_mq, per unit q d/V" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.moment_x" valueReference="79" description="Aerodynamic moment about the cg, body x axis" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="aero.cm_alphadot" valueReference="82" description="Convective time-lag derivative C_m,alphadot, per unit alphadot d/V" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.moment_y" valueReference="80" description="Aerodynamic moment about the cg, body y axis" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="aero.cm_damping" valueReference="83" description="Damping sum C_mq + C_m,alphadot, per unit rate d/V (thesis Fig. 12 C_m,thetadot uses rate d/U: same thing for U = V)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.moment_z" valueReference="81" description="Aerodynamic moment about the cg, body z axis" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="aero.cy_p_alpha" valueReference="84" description="Magnus FORCE coefficient (thesis C_Yp,alpha; McCoy C_Np,alpha): F = qbar S (p d/V) C sin(alpha_total) along v x x_body / |v x x_body|; negative for the classical direction" causality="output" variability="continuous">
+    <ScalarVariable name="aero.ca" valueReference="82" description="Axial-force coefficient C_A (positive rearward; reference area pi d^2/4)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="aero.cn_p_alpha" valueReference="85" description="Magnus MOMENT coefficient about the cg (thesis C_Np,alpha; McCoy C_Mp,alpha): M = qbar S d (p d/V) C sin(alpha_total) along the crossflow direction" causality="output" variability="continuous">
+    <ScalarVariable name="aero.cn" valueReference="83" description="Normal-force coefficient C_N in the plane of the total angle of attack (positive away from the windward side)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="aero.x_cp" valueReference="86" description="Centre of pressure of the normal force, behind the nose tip: x_cg - C_m d / C_N" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="aero.cm" valueReference="84" description="Pitching-moment coefficient C_m about the cg in the plane of the total angle of attack (positive nose-up, i.e. increasing alpha_total; reference length d)" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="status.impact" valueReference="3" description="True once the vehicle has reached the ground (altitude 0); the step that hits it ends there with fmi2Discard" causality="output" variability="discrete">
-      <Boolean/>
+    <ScalarVariable name="aero.cn_alpha" valueReference="85" description="Normal-force derivative dC_N/dalpha at the current state, per rad" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="status.tumbling" valueReference="4" description="True once the total angle of attack has exceeded analysis.tumble_threshold (latched)" causality="output" variability="discrete">
+    <ScalarVariable name="aero.cm_alpha" valueReference="86" description="Pitching-moment derivative dC_m/dalpha about the cg, per rad (positive: statically unstable)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="aero.cm_q" valueReference="87" description="Pitch-damping derivative C_mq, per unit q d/V" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="aero.cm_alphadot" valueReference="88" description="Convective time-lag derivative C_m,alphadot, per unit alphadot d/V" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="aero.cm_damping" valueReference="89" description="Damping sum C_mq + C_m,alphadot, per unit rate d/V (thesis Fig. 12 C_m,thetadot uses rate d/U: same thing for U = V)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="aero.cy_p_alpha" valueReference="90" description="Magnus FORCE coefficient (thesis C_Yp,alpha; McCoy C_Np,alpha): F = qbar S (p d/V) C sin(alpha_total) along v x x_body / |v x x_body|; negative for the classical direction" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="aero.cn_p_alpha" valueReference="91" description="Magnus MOMENT coefficient about the cg (thesis C_Np,alpha; McCoy C_Mp,alpha): M = qbar S d (p d/V) C sin(alpha_total) along the crossflow direction" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="aero.x_cp" valueReference="92" description="Centre of pressure of the normal force, behind the nose tip: x_cg - C_m d / C_N" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="thermal.q_convective" valueReference="93" description="Stagnation-point convective heat flux with blowing (Tauber hot wall 5.1.1 x Putz-Bartlett 5.1.3-5.1.6)" causality="output" variability="continuous">
+      <Real unit="W/m2"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="thermal.q_convective_unblown" valueReference="94" description="Stagnation-point convective heat flux without blowing (Tauber hot wall, 5.1.1)" causality="output" variability="continuous">
+      <Real unit="W/m2"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="thermal.q_radiative" valueReference="95" description="Stagnation-point radiative heat flux absorbed by the wall (Probstein radiation slip 5.2.1 with Park-Bowen opacity)" causality="output" variability="continuous">
+      <Real unit="W/m2"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="thermal.q_radiative_blackbody" valueReference="96" description="Black-body limit of the radiative flux, sigma (T_s^4 - T_w^4)" causality="output" variability="continuous">
+      <Real unit="W/m2"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="thermal.shock_temperature" valueReference="97" description="Post-shock (shock-layer) temperature from the enthalpy correlation 5.2.3" causality="output" variability="continuous">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="thermal.stagnation_pressure" valueReference="98" description="Stagnation (pitot) pressure behind the normal shock" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="thermal.blowing_parameter" valueReference="99" description="Putz-Bartlett mass-addition parameter B (5.1.3)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="thermal.goulard" valueReference="100" description="Goulard number 2 sigma T_s^4 / (0.5 rho U^3) (thesis 7.2.6.1)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="thermal.mass_loss_rate" valueReference="101" description="Ablation mass-loss rate at the tip (convective + radiative); 0 when thermal.ablation is false" causality="output" variability="continuous">
+      <Real unit="kg/s"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="thermal.mass_lost" valueReference="102" description="Mass ablated since the start" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="thermal.mass_lost_convective" valueReference="103" description="Mass ablated by convective heating since the start" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="thermal.mass_lost_radiative" valueReference="104" description="Mass ablated by radiative heating since the start" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="thermal.nose_radius" valueReference="105" description="Current nose radius (grows as the nose recedes shape-preservingly)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="thermal.nose_radius_ratio" valueReference="106" description="Current nose radius over base radius r_n/r_b" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="thermal.heat_absorbed" valueReference="107" description="Heat absorbed by the nose since the start (convective + radiative), equal to thermal.mass_lost times thermal.heat_of_ablation" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="vehicle.current_mass" valueReference="108" description="Current vehicle mass (vehicle.mass less the ablated mass)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="status.impact" valueReference="5" description="True once the vehicle has reached the ground (altitude 0); the step that hits it ends there with fmi2Discard" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="status.tumbling" valueReference="6" description="True once the total angle of attack has exceeded analysis.tumble_threshold (latched)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
@@ -484,16 +591,32 @@
       <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
@@ -529,6 +652,30 @@
       <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

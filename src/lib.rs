@@ -34,9 +34,11 @@
 #![deny(unsafe_code)]
 
 pub mod aero;
+pub mod analysis;
 pub mod dynamics;
 pub mod environment;
 pub mod fmi;
 pub mod integrator;
 pub mod sim;
+pub mod thermal;
 pub mod vehicle;

@@ -10,6 +10,7 @@ use crate::dynamics::{
 };
 use crate::environment::{AtmosphereModel, EarthModel, Geodetic};
 use crate::integrator::{self, Control, IntegrationError, Method, SolverSettings, StepStatistics};
+use crate::thermal::{self, ThermalCondition, ThermalError, ThermalOptions, ThermalState};
 use crate::vehicle::{BodyShape, GeometryError, MassProperties};
 
 /// Vehicle description (the `vehicle.*` parameters).
@@ -101,6 +102,8 @@ pub struct Parameters {
     pub solver: SolverParameters,
     /// status.tumbling latches once α_t exceeds this, rad.
     pub tumble_threshold_rad: f64,
+    /// Heating and ablation (thesis Ch. 5).
+    pub thermal: ThermalOptions,
 }
 
 impl Default for Parameters {
@@ -146,7 +149,8 @@ impl Default for Parameters {
                 relative_tolerance: 1e-9,
                 max_step_s: 0.01,
             },
-            tumble_threshold_rad: 30.0 * deg,
+            tumble_threshold_rad: 90.0 * deg,
+            thermal: ThermalOptions::default(),
         }
     }
 }
@@ -190,6 +194,8 @@ pub enum ParameterError {
     },
     #[error(transparent)]
     Geometry(#[from] GeometryError),
+    #[error(transparent)]
+    Thermal(#[from] ThermalError),
 }
 
 /// Failures during a step.
@@ -255,6 +261,21 @@ pub struct Outputs {
     pub aero_moment_body_nm: [f64; 3],
     /// Aerodynamic coefficients at this state.
     pub coefficients: crate::aero::AeroCoefficients,
+    /// Stagnation-region heating at this state (zero for a sharp nose).
+    pub heating: ThermalState,
+    /// Current nose radius, m.
+    pub nose_radius_m: f64,
+    /// Nose radius over base radius.
+    pub nose_radius_ratio: f64,
+    /// Mass ablated so far by convective / radiative heating, kg.
+    pub mass_lost_convective_kg: f64,
+    pub mass_lost_radiative_kg: f64,
+    /// Heat absorbed by the nose so far (convective, radiative), J.
+    pub heat_absorbed_j: [f64; 2],
+    /// Current mass, kg.
+    pub mass_kg: f64,
+    /// Whether the nose ablates in this run.
+    pub ablating: bool,
     pub impact: bool,
     pub tumbling: bool,
 }
@@ -444,6 +465,7 @@ impl Parameters {
             e.exponential_scale_height_m > 0.0,
             "(0, inf) m",
         )?;
+        thermal::validate(&self.thermal)?;
         self.validate_tunable()
     }
 
@@ -624,8 +646,34 @@ impl Simulator {
             atmosphere: params.atmosphere_model(),
             aero: params.aero_model(),
             inputs: ExternalInputs::default(),
+            thermal: params.thermal,
+            ablating: params.thermal.ablation && params.vehicle.nose_radius_ratio > 0.0,
+            cone_half_angle_rad: params.vehicle.cone_half_angle_rad,
+            diameter_m: params.vehicle.diameter_m,
         };
         let y0 = initial_state(&params, &earth, start_time_s);
+        // A wall hotter than the post-shock gas is non-physical: checked at a hypersonic launch
+        // (Mach >= 5, where the heating model is meant to apply).
+        {
+            let k = body.kinematics(start_time_s, &y0);
+            let speed = k.v_air_f_m_s.norm();
+            if params.vehicle.nose_radius_ratio > 0.0
+                && k.air.density_kg_m3 > 0.0
+                && speed >= 5.0 * k.air.speed_of_sound_m_s
+            {
+                thermal::check_condition(
+                    &ThermalCondition {
+                        speed_m_s: speed,
+                        density_kg_m3: k.air.density_kg_m3,
+                        pressure_pa: k.air.pressure_pa,
+                        temperature_k: k.air.temperature_k,
+                        nose_radius_m: y0[idx::NOSE_RADIUS],
+                        cone_half_angle_rad: params.vehicle.cone_half_angle_rad,
+                    },
+                    &params.thermal,
+                )?;
+            }
+        }
         let mut atol_scale = StateVector::from_element(1.0);
         // Absolute scales: 1 m, 1 m/s, 1 (quaternion), 1 rad/s, 1 rad; 1 mm of nose radius,
         // 1 g of ablated mass, 1 J of absorbed heat.
@@ -958,6 +1006,14 @@ fn compute_outputs(
         aero_force_body_n: f_b.into(),
         aero_moment_body_nm: m_b.into(),
         coefficients: crate::aero::AeroModel::coefficients(&body.aero, &body.aero_input(k, y)),
+        heating: body.heating(k, y).unwrap_or_default(),
+        nose_radius_m: y[idx::NOSE_RADIUS],
+        nose_radius_ratio: y[idx::NOSE_RADIUS] / (0.5 * body.diameter_m),
+        mass_lost_convective_kg: y[idx::MASS_LOST_CONVECTIVE],
+        mass_lost_radiative_kg: y[idx::MASS_LOST_RADIATIVE],
+        heat_absorbed_j: [y[idx::HEAT_CONVECTIVE], y[idx::HEAT_RADIATIVE]],
+        mass_kg: body.mass(y),
+        ablating: body.ablating,
         impact: st.impact,
         tumbling: st.tumbling,
     }

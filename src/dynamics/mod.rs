@@ -37,6 +37,7 @@ use serde::{Deserialize, Serialize};
 use crate::aero::{AeroChoice, AeroInput, AeroLoads, AeroModel};
 use crate::environment::{Atmosphere, AtmosphereModel, AtmosphereSample, EarthModel, Geodetic};
 use crate::integrator::OdeSystem;
+use crate::thermal::{self, ThermalCondition, ThermalOptions, ThermalState};
 
 /// Dimension of the state vector.
 pub const STATE_DIM: usize = 19;
@@ -94,6 +95,14 @@ pub struct RigidBody {
     pub atmosphere: AtmosphereModel,
     pub aero: AeroChoice,
     pub inputs: ExternalInputs,
+    /// Heating and ablation options (thesis Ch. 5).
+    pub thermal: ThermalOptions,
+    /// Whether the nose ablates during the flight (thermal.ablation and a blunt nose).
+    pub ablating: bool,
+    /// Cone half-angle, rad (nose geometry for heating and recession).
+    pub cone_half_angle_rad: f64,
+    /// Base diameter, m.
+    pub diameter_m: f64,
 }
 
 /// Quantities derived from a state, shared by the right-hand side and the outputs.
@@ -189,6 +198,26 @@ impl RigidBody {
         }
     }
 
+    /// Heating at the stagnation region for this state (None for a sharp nose, where the
+    /// stagnation-point correlations are singular).
+    pub fn heating(&self, k: &Kinematics, y: &StateVector) -> Option<ThermalState> {
+        let r_n = y[idx::NOSE_RADIUS];
+        if r_n <= 0.0 {
+            return None;
+        }
+        Some(thermal::evaluate(
+            &ThermalCondition {
+                speed_m_s: k.v_air_f_m_s.norm(),
+                density_kg_m3: k.air.density_kg_m3,
+                pressure_pa: k.air.pressure_pa,
+                temperature_k: k.air.temperature_k,
+                nose_radius_m: r_n,
+                cone_half_angle_rad: self.cone_half_angle_rad,
+            },
+            &self.thermal,
+        ))
+    }
+
     /// Current mass, kg (initial mass less the ablated mass).
     #[inline]
     pub fn mass(&self, y: &StateVector) -> f64 {
@@ -271,6 +300,15 @@ impl OdeSystem<STATE_DIM> for RigidBody {
         dy[idx::QUAT + 3] = q_dot.k;
         dy.fixed_rows_mut::<3>(idx::OMEGA).copy_from(&omega_dot);
         dy[idx::SPIN] = omega.x - big_omega.x;
+        if self.ablating {
+            if let Some(h) = self.heating(&k, y) {
+                dy[idx::NOSE_RADIUS] = h.nose_radius_rate_m_s;
+                dy[idx::MASS_LOST_CONVECTIVE] = h.mass_loss_rate_convective_kg_s;
+                dy[idx::MASS_LOST_RADIATIVE] = h.mass_loss_rate_radiative_kg_s;
+                dy[idx::HEAT_CONVECTIVE] = h.heat_rate_convective_w;
+                dy[idx::HEAT_RADIATIVE] = h.heat_rate_radiative_w;
+            }
+        }
         dy
     }
 }

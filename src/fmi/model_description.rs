@@ -136,6 +136,11 @@ const UNITS: &[(&str, &str, &[DisplayUnit])] = &[
         r#"rad="1" s="-1""#,
         &[("deg/s", 57.29577951308232)],
     ),
+    ("W/m2", r#"kg="1" s="-3""#, &[("kW/cm2", 1e-7)]),
+    ("J/kg", r#"m="2" s="-2""#, &[("MJ/kg", 1e-6)]),
+    ("J", r#"kg="1" m="2" s="-2""#, &[("MJ", 1e-6)]),
+    ("kg/s", r#"kg="1" s="-1""#, &[]),
+    ("1/m", r#"m="-1""#, &[("1/cm", 0.01)]),
 ];
 
 /// The complete `modelDescription.xml`.

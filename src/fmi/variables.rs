@@ -648,13 +648,45 @@ fn build() -> Vec<Variable> {
     t.param(
         "analysis.tumble_threshold",
         "rad",
-        "status.tumbling latches true once the total angle of attack exceeds this",
+        "status.tumbling latches true once the total angle of attack exceeds this (default 90 deg: the vehicle is flying sideways or backwards)",
         Some(1e-6),
         Some(PI),
         true,
         |p| p.tumble_threshold_rad,
         |p, v| p.tumble_threshold_rad = v,
     );
+    // --- heating and ablation (thesis Ch. 5) ---
+    t.flag("thermal.ablation", "True: the graphite nose ablates (blowing, mass loss at the tip, shape-preserving recession: r_n grows); false: a non-ablating hot wall", |p| b(p.thermal.ablation), |p, v| p.thermal.ablation = v != 0.0);
+    t.flag(
+        "thermal.radiation",
+        "True: shock-layer radiation (thesis 5.2.1-5.2.3) heats and ablates the nose",
+        |p| b(p.thermal.radiation),
+        |p, v| p.thermal.radiation = v != 0.0,
+    );
+    t.param("thermal.wall_temperature", "K", "Wall (ablation) temperature T_w in the hot-wall Tauber form (5.1.1) and in 5.2.1; thesis: about 4000 K. Must be below the post-shock temperature at a hypersonic launch", Some(1.0), Some(2.0e4), false, |p| p.thermal.wall_temperature_k, |p, v| p.thermal.wall_temperature_k = v);
+    t.param("thermal.heat_of_ablation", "J/kg", "Heat of ablation of the nose material; default graphite sublimation to C(g), 59.7 MJ/kg (effective values for C3-dominated vapour 20-60 MJ/kg)", Some(1.0), Some(1.0e9), false, |p| p.thermal.heat_of_ablation_j_kg, |p, v| p.thermal.heat_of_ablation_j_kg = v);
+    t.param(
+        "thermal.nose_density",
+        "kg/m3",
+        "Density of the nose material (bulk graphite 1800 kg/m3)",
+        Some(1.0),
+        Some(3.0e4),
+        false,
+        |p| p.thermal.nose_density_kg_m3,
+        |p, v| p.thermal.nose_density_kg_m3 = v,
+    );
+    t.param(
+        "thermal.emissivity",
+        "1",
+        "Grey-wall emissivity (= absorptivity) of the nose in 5.2.1 (graphite 0.85-0.9)",
+        Some(0.0),
+        Some(1.0),
+        false,
+        |p| p.thermal.emissivity,
+        |p, v| p.thermal.emissivity = v,
+    );
+    t.param("thermal.chemistry_enthalpy_ratio", "1", "Chemistry term Delta H_c / H_e of the Putz-Bartlett blowing correction (5.1.6); 0: no correction (the thesis gives no value)", Some(0.0), Some(10.0), false, |p| p.thermal.chemistry_enthalpy_ratio, |p, v| p.thermal.chemistry_enthalpy_ratio = v);
+    t.param("thermal.opacity_reference", "1/m", "Reference absorption coefficient alpha_r of the Park-Bowen opacity correlation (5.2.2) at sea-level ambient conditions; thesis 0.16 1/cm", Some(0.0), Some(1.0e6), false, |p| p.thermal.opacity_reference_per_m, |p, v| p.thermal.opacity_reference_per_m = v);
     // --- inputs ---
     t.input(
         "wind.north",
@@ -926,6 +958,82 @@ fn build() -> Vec<Variable> {
         "m",
         "Centre of pressure of the normal force, behind the nose tip: x_cg - C_m d / C_N",
         |o| o.coefficients.x_cp_m,
+    );
+    t.output("thermal.q_convective", "W/m2", "Stagnation-point convective heat flux with blowing (Tauber hot wall 5.1.1 x Putz-Bartlett 5.1.3-5.1.6)", |o| o.heating.q_convective_w_m2);
+    t.output(
+        "thermal.q_convective_unblown",
+        "W/m2",
+        "Stagnation-point convective heat flux without blowing (Tauber hot wall, 5.1.1)",
+        |o| o.heating.q_convective_unblown_w_m2,
+    );
+    t.output("thermal.q_radiative", "W/m2", "Stagnation-point radiative heat flux absorbed by the wall (Probstein radiation slip 5.2.1 with Park-Bowen opacity)", |o| o.heating.q_radiative_w_m2);
+    t.output(
+        "thermal.q_radiative_blackbody",
+        "W/m2",
+        "Black-body limit of the radiative flux, sigma (T_s^4 - T_w^4)",
+        |o| o.heating.q_radiative_blackbody_w_m2,
+    );
+    t.output(
+        "thermal.shock_temperature",
+        "K",
+        "Post-shock (shock-layer) temperature from the enthalpy correlation 5.2.3",
+        |o| o.heating.shock_temperature_k,
+    );
+    t.output(
+        "thermal.stagnation_pressure",
+        "Pa",
+        "Stagnation (pitot) pressure behind the normal shock",
+        |o| o.heating.stagnation_pressure_pa,
+    );
+    t.output(
+        "thermal.blowing_parameter",
+        "1",
+        "Putz-Bartlett mass-addition parameter B (5.1.3)",
+        |o| o.heating.blowing_parameter,
+    );
+    t.output(
+        "thermal.goulard",
+        "1",
+        "Goulard number 2 sigma T_s^4 / (0.5 rho U^3) (thesis 7.2.6.1)",
+        |o| o.heating.goulard,
+    );
+    t.output("thermal.mass_loss_rate", "kg/s", "Ablation mass-loss rate at the tip (convective + radiative); 0 when thermal.ablation is false", |o| if o.ablating { o.heating.mass_loss_rate_kg_s } else { 0.0 });
+    t.output(
+        "thermal.mass_lost",
+        "kg",
+        "Mass ablated since the start",
+        |o| o.mass_lost_convective_kg + o.mass_lost_radiative_kg,
+    );
+    t.output(
+        "thermal.mass_lost_convective",
+        "kg",
+        "Mass ablated by convective heating since the start",
+        |o| o.mass_lost_convective_kg,
+    );
+    t.output(
+        "thermal.mass_lost_radiative",
+        "kg",
+        "Mass ablated by radiative heating since the start",
+        |o| o.mass_lost_radiative_kg,
+    );
+    t.output(
+        "thermal.nose_radius",
+        "m",
+        "Current nose radius (grows as the nose recedes shape-preservingly)",
+        |o| o.nose_radius_m,
+    );
+    t.output(
+        "thermal.nose_radius_ratio",
+        "1",
+        "Current nose radius over base radius r_n/r_b",
+        |o| o.nose_radius_ratio,
+    );
+    t.output("thermal.heat_absorbed", "J", "Heat absorbed by the nose since the start (convective + radiative), equal to thermal.mass_lost times thermal.heat_of_ablation", |o| o.heat_absorbed_j[0] + o.heat_absorbed_j[1]);
+    t.output(
+        "vehicle.current_mass",
+        "kg",
+        "Current vehicle mass (vehicle.mass less the ablated mass)",
+        |o| o.mass_kg,
     );
     t.status("status.impact", "True once the vehicle has reached the ground (altitude 0); the step that hits it ends there with fmi2Discard", |o| b(o.impact));
     t.status(

@@ -1,0 +1,35 @@
+//! Fly the default case with the library and print a short trajectory summary every 5 s.
+//! `cargo run --release --example default_flight [stop_time_s]`
+
+use hyperspin::sim::{Parameters, Simulator, StepOutcome};
+
+fn main() {
+    let stop: f64 = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(60.0);
+    let mut sim = Simulator::new(Parameters::default(), 0.0).expect("default parameters");
+    let mut t = 0.0;
+    println!("t_s,alt_m,V_m_s,alpha_t_deg,q_conv_kW_cm2,q_rad_kW_cm2,mass_lost_kg,rn_ratio");
+    loop {
+        let o = sim.outputs();
+        println!(
+            "{:.1},{:.1},{:.1},{:.3},{:.3},{:.3},{:.4},{:.5}",
+            o.time_s,
+            o.altitude_m,
+            o.airspeed_m_s,
+            o.alpha_total_rad.to_degrees(),
+            o.heating.q_convective_w_m2 * 1e-7,
+            o.heating.q_radiative_w_m2 * 1e-7,
+            o.mass_lost_convective_kg + o.mass_lost_radiative_kg,
+            o.nose_radius_ratio
+        );
+        if t >= stop {
+            break;
+        }
+        t += 5.0;
+        if let Ok(StepOutcome::Impact { .. }) = sim.step_to(t) {
+            break;
+        }
+    }
+}
