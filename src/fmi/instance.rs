@@ -159,6 +159,9 @@ pub struct Instance {
     categories: u8,
     /// status.tumbling at the last communication point (to log its onset once).
     tumbling_seen: bool,
+    /// Validity flags of the heating model at the last communication point (to warn once per
+    /// crossing into a region where a correlation leaves its range).
+    validity_seen: crate::thermal::Validity,
     /// Messages waiting for the logger.
     pub log: Vec<LogRecord>,
 }
@@ -207,6 +210,7 @@ impl Instance {
             logging_on,
             categories: 0xff,
             tumbling_seen: false,
+            validity_seen: Default::default(),
             log: Vec::new(),
         };
         if let Some(uri) = resource_location {
@@ -358,6 +362,16 @@ impl Instance {
             self.provisional = None;
             sim.set_inputs(self.inputs);
             let mp = *sim.mass_properties();
+            let validity = sim.outputs().heating.validity;
+            let at_launch: Vec<&str> = validity.newly_set(&Default::default()).collect();
+            for what in at_launch {
+                self.push_log(
+                    Status::Warning,
+                    Category::StatusWarning,
+                    format!("heating model at the start: {what}"),
+                );
+            }
+            self.validity_seen = validity;
             self.sim = Some(sim);
             self.state = ModelState::StepComplete;
             self.terminated = false;
@@ -598,6 +612,16 @@ impl Instance {
                         );
                     }
                     self.tumbling_seen = outputs.tumbling;
+                    let validity = outputs.heating.validity;
+                    let crossed: Vec<&str> = validity.newly_set(&self.validity_seen).collect();
+                    for what in crossed {
+                        self.push_log(
+                            Status::Warning,
+                            Category::StatusWarning,
+                            format!("heating model at t = {t_end} s: {what}"),
+                        );
+                    }
+                    self.validity_seen = validity;
                     Ok(())
                 }
                 Ok(StepOutcome::Impact { time_s }) => {

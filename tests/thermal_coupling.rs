@@ -1,0 +1,82 @@
+//! Heating and ablation coupled to the flight (issue #4): energy bookkeeping over a whole transit and
+//! the consistency of the ablated mass with the nose radius.
+
+use hyperspin::sim::{Parameters, Simulator};
+use hyperspin::thermal::nose_radius_after_mass_loss_m;
+
+fn transit(ablation: bool) -> Simulator {
+    let mut p = Parameters::default();
+    // The thesis's α = 0 transit: 10 km/s at sea level, 20° flight-path angle.
+    p.initial.angle_of_attack_rad = 0.0;
+    p.thermal.ablation = ablation;
+    let mut sim = Simulator::new(p, 0.0).unwrap();
+    sim.step_to(40.0).unwrap();
+    sim
+}
+
+#[test]
+fn ablated_mass_times_heat_of_ablation_equals_absorbed_heat() {
+    // Issue #4 item 2: integrated ablation mass × heat of ablation = integrated absorbed heat load,
+    // within 1e-6 relative (both are integrated by the same solver from rates that satisfy
+    // ṁ·H_abl = Q̇ exactly, so only the solver's relative tolerance 1e-9 separates them).
+    let sim = transit(true);
+    let o = sim.outputs();
+    let h_abl = sim.parameters().thermal.heat_of_ablation_j_kg;
+    let m = o.mass_lost_convective_kg + o.mass_lost_radiative_kg;
+    let q = o.heat_absorbed_j[0] + o.heat_absorbed_j[1];
+    assert!(m > 0.05, "the nose must ablate: {m} kg");
+    assert!(
+        ((m * h_abl - q) / q).abs() < 1e-6,
+        "m H = {} J, Q = {q} J",
+        m * h_abl
+    );
+    // Separately for the convective and radiative parts.
+    assert!(
+        ((o.mass_lost_convective_kg * h_abl - o.heat_absorbed_j[0]) / o.heat_absorbed_j[0]).abs()
+            < 1e-6
+    );
+    assert!(
+        ((o.mass_lost_radiative_kg * h_abl - o.heat_absorbed_j[1]) / o.heat_absorbed_j[1]).abs()
+            < 1e-6
+    );
+}
+
+#[test]
+fn integrated_nose_radius_matches_the_shape_preserving_recession_of_the_lost_mass() {
+    // The nose-radius state is integrated from ṙ_n; the shape-preserving law maps the lost mass to
+    // r_n directly (thermal::recession). Both must agree to the solver tolerance (1e-6 relative).
+    let sim = transit(true);
+    let p = sim.parameters();
+    let o = sim.outputs();
+    let rn0 = 0.5 * p.vehicle.nose_radius_ratio * p.vehicle.diameter_m;
+    let expected = nose_radius_after_mass_loss_m(
+        rn0,
+        o.mass_lost_convective_kg + o.mass_lost_radiative_kg,
+        p.thermal.nose_density_kg_m3,
+        p.vehicle.cone_half_angle_rad,
+    );
+    assert!(
+        ((o.nose_radius_m - expected) / expected).abs() < 1e-6,
+        "{} vs {expected}",
+        o.nose_radius_m
+    );
+    assert!(o.nose_radius_m > rn0);
+    assert!(
+        (o.mass_kg - (p.vehicle.mass_kg - o.mass_lost_convective_kg - o.mass_lost_radiative_kg))
+            .abs()
+            < 1e-12
+    );
+}
+
+#[test]
+fn ablation_off_keeps_the_nose_and_the_mass() {
+    let on = transit(true).outputs();
+    let off = transit(false).outputs();
+    assert_eq!(
+        off.mass_lost_convective_kg + off.mass_lost_radiative_kg,
+        0.0
+    );
+    assert_eq!(off.nose_radius_ratio, 0.13);
+    assert!(on.nose_radius_ratio > off.nose_radius_ratio);
+    assert!(on.mass_kg < off.mass_kg);
+}
