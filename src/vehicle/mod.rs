@@ -11,6 +11,8 @@
 //! `x_cg/L`. This is the thesis's reading (see the errata: a homogeneous sphere-cone-cylinder has its
 //! centroid near 0.58 L, not 0.7 L); both the inertias and the cg are parameters.
 
+pub mod mass_model;
+
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
