@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{e945a71c-47a3-e385-40ad-cd999dda6457}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{878bfe74-72c1-aed0-6d41-5f29185482d3}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HyperSpin" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -63,6 +63,9 @@
     <Unit name="1/m">
       <BaseUnit m="-1"/>
       <DisplayUnit name="1/cm" factor="0.01"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -546,10 +549,54 @@
       <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 119 -->
+    <ScalarVariable name="stability.gyroscopic" valueReference="109" description="Gyroscopic stability factor S_g = P^2/(4M) of linear theory from the current coefficients (equals thesis Eq. 6.1.1); &gt; 1 needed" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="stability.dynamic" valueReference="110" description="Dynamic stability factor S_d = 2T/H of linear theory (McCoy; errata of thesis Eq. 6.2.1); both modes damped iff 1/S_g &lt; S_d (2 - S_d)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="stability.dynamic_thesis" valueReference="111" description="The thesis's printed Eq. 6.2.1 (coefficients converted to its p d/(2V) normalisation), for comparison" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="stability.margin" valueReference="112" description="S_g - 1/(S_d (2 - S_d)): positive when linear theory predicts both modes damped; -1e12 when no spin can stabilise (S_d outside (0, 2) or H &lt;= 0), +1e12 when every spin does" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="stability.required_spin" valueReference="113" description="Spin for S_g = 1 at the current flight condition (0 for a statically stable body)" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="stability.required_spin_full" valueReference="114" description="Spin that satisfies the full criterion 1/S_g &lt; S_d (2 - S_d) at the current condition; -1 where none exists" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="stability.fast_frequency" valueReference="115" description="Turning rate of the fast (nutation) epicyclic mode" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="stability.fast_damping" valueReference="116" description="Damping exponent of the fast mode (negative: damped)" causality="output" variability="continuous">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="stability.slow_frequency" valueReference="117" description="Turning rate of the slow (precession) epicyclic mode" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="stability.slow_damping" valueReference="118" description="Damping exponent of the slow mode (negative: damped)" causality="output" variability="continuous">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="stability.yaw_of_repose" valueReference="119" description="Yaw of repose 2 I_x p g cos(gamma) / (rho S d V^3 C_M,alpha) (McCoy), clamped to +-pi/2" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 130 -->
     <ScalarVariable name="status.impact" valueReference="5" description="True once the vehicle has reached the ground (altitude 0); the step that hits it ends there with fmi2Discard" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 131 -->
     <ScalarVariable name="status.tumbling" valueReference="6" description="True once the total angle of attack has exceeded analysis.tumble_threshold (latched)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
@@ -615,6 +662,17 @@
       <Unknown index="118"/>
       <Unknown index="119"/>
       <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="62"/>
@@ -676,6 +734,17 @@
       <Unknown index="118"/>
       <Unknown index="119"/>
       <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -276,6 +276,8 @@ pub struct Outputs {
     pub mass_kg: f64,
     /// Whether the nose ablates in this run.
     pub ablating: bool,
+    /// Linear-theory stability factors and modal rates from the current coefficients.
+    pub stability: crate::analysis::Stability,
     pub impact: bool,
     pub tumbling: bool,
 }
@@ -948,6 +950,56 @@ fn initial_state(p: &Parameters, earth: &EarthModel, t0: f64) -> StateVector {
     y
 }
 
+/// Linear-theory stability at the current state: the local coefficients linearised about the
+/// current total angle of attack (C_D along the velocity, C_Lα = C_Nα − C_D), the current mass and
+/// inertias, spin p, airspeed and density; the gravity component normal to the Earth-relative
+/// velocity for the yaw of repose.
+fn stability_now(
+    body: &RigidBody,
+    k: &Kinematics,
+    y: &StateVector,
+    c: &crate::aero::AeroCoefficients,
+    v_down: f64,
+    speed: f64,
+    alpha_t: f64,
+) -> crate::analysis::Stability {
+    let (sa, ca) = alpha_t.sin_cos();
+    let cd = c.ca * ca + c.cn * sa;
+    let r = y.fixed_rows::<3>(idx::POS).into_owned();
+    let g = if body.gravity {
+        body.earth.gravitation(&r).norm()
+    } else {
+        0.0
+    };
+    let v_earth = k.v_earth_ecef_m_s.norm();
+    let cos_gamma = if v_earth > 0.0 {
+        (1.0 - (v_down / v_earth).powi(2)).max(0.0).sqrt()
+    } else {
+        1.0
+    };
+    crate::analysis::stability(&crate::analysis::StabilityInput {
+        mass_kg: body.mass(y),
+        inertia_x_kg_m2: body.inertia_kg_m2.x,
+        inertia_y_kg_m2: 0.5 * (body.inertia_kg_m2.y + body.inertia_kg_m2.z),
+        diameter_m: body.diameter_m,
+        speed_m_s: speed,
+        density_kg_m3: k.air.density_kg_m3,
+        spin_rad_s: y[idx::OMEGA],
+        gravity_normal_m_s2: g * cos_gamma,
+        coefficients: LinearCoefficients {
+            cd0: cd,
+            cd_alpha2: 0.0,
+            cl_alpha: c.cn_alpha - cd,
+            cm_alpha: c.cm_alpha,
+            cm_damping: c.cm_q + c.cm_alphadot,
+            cn_p_alpha: c.magnus_force,
+            cm_p_alpha: c.magnus_moment,
+            cl_p: c.cl_p,
+        },
+        alpha_t_rad: alpha_t,
+    })
+}
+
 fn compute_outputs(
     body: &RigidBody,
     t: f64,
@@ -977,6 +1029,7 @@ fn compute_outputs(
         (0.0, 0.0, 0.0)
     };
     let w_b = c_bf * y.fixed_rows::<3>(idx::OMEGA).into_owned();
+    let coefficients = crate::aero::AeroModel::coefficients(&body.aero, &body.aero_input(k, y));
     let f_b = c_bf * loads.force_n;
     let m_b = c_bf * loads.moment_nm;
     Outputs {
@@ -1005,7 +1058,7 @@ fn compute_outputs(
         speed_of_sound_m_s: k.air.speed_of_sound_m_s,
         aero_force_body_n: f_b.into(),
         aero_moment_body_nm: m_b.into(),
-        coefficients: crate::aero::AeroModel::coefficients(&body.aero, &body.aero_input(k, y)),
+        coefficients,
         heating: body.heating(k, y).unwrap_or_default(),
         nose_radius_m: y[idx::NOSE_RADIUS],
         nose_radius_ratio: y[idx::NOSE_RADIUS] / (0.5 * body.diameter_m),
@@ -1014,6 +1067,7 @@ fn compute_outputs(
         heat_absorbed_j: [y[idx::HEAT_CONVECTIVE], y[idx::HEAT_RADIATIVE]],
         mass_kg: body.mass(y),
         ablating: body.ablating,
+        stability: stability_now(body, k, y, &coefficients, v_ned.z, speed, alpha_t),
         impact: st.impact,
         tumbling: st.tumbling,
     }

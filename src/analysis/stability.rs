@@ -92,7 +92,7 @@ pub struct StabilityInput {
 
 /// Linear-theory stability of the current flight state. All fields finite (see the module docs
 /// for the sentinels).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Stability {
     /// Gyroscopic stability factor S_g = P²/(4M). Negative for a statically stable body.
     pub gyroscopic: f64,

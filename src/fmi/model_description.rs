@@ -141,6 +141,7 @@ const UNITS: &[(&str, &str, &[DisplayUnit])] = &[
     ("J", r#"kg="1" m="2" s="-2""#, &[("MJ", 1e-6)]),
     ("kg/s", r#"kg="1" s="-1""#, &[]),
     ("1/m", r#"m="-1""#, &[("1/cm", 0.01)]),
+    ("1/s", r#"s="-1""#, &[]),
 ];
 
 /// The complete `modelDescription.xml`.

@@ -1035,6 +1035,47 @@ fn build() -> Vec<Variable> {
         "Current vehicle mass (vehicle.mass less the ablated mass)",
         |o| o.mass_kg,
     );
+    t.output("stability.gyroscopic", "1", "Gyroscopic stability factor S_g = P^2/(4M) of linear theory from the current coefficients (equals thesis Eq. 6.1.1); > 1 needed", |o| o.stability.gyroscopic);
+    t.output("stability.dynamic", "1", "Dynamic stability factor S_d = 2T/H of linear theory (McCoy; errata of thesis Eq. 6.2.1); both modes damped iff 1/S_g < S_d (2 - S_d)", |o| o.stability.dynamic);
+    t.output("stability.dynamic_thesis", "1", "The thesis's printed Eq. 6.2.1 (coefficients converted to its p d/(2V) normalisation), for comparison", |o| o.stability.dynamic_thesis);
+    t.output("stability.margin", "1", "S_g - 1/(S_d (2 - S_d)): positive when linear theory predicts both modes damped; -1e12 when no spin can stabilise (S_d outside (0, 2) or H <= 0), +1e12 when every spin does", |o| o.stability.margin);
+    t.output(
+        "stability.required_spin",
+        "rad/s",
+        "Spin for S_g = 1 at the current flight condition (0 for a statically stable body)",
+        |o| o.stability.required_spin_gyroscopic_rad_s,
+    );
+    t.output("stability.required_spin_full", "rad/s", "Spin that satisfies the full criterion 1/S_g < S_d (2 - S_d) at the current condition; -1 where none exists", |o| o.stability.required_spin_full_rad_s);
+    t.output(
+        "stability.fast_frequency",
+        "rad/s",
+        "Turning rate of the fast (nutation) epicyclic mode",
+        |o| o.stability.fast_frequency_rad_s,
+    );
+    t.output(
+        "stability.fast_damping",
+        "1/s",
+        "Damping exponent of the fast mode (negative: damped)",
+        |o| o.stability.fast_damping_1_s,
+    );
+    t.output(
+        "stability.slow_frequency",
+        "rad/s",
+        "Turning rate of the slow (precession) epicyclic mode",
+        |o| o.stability.slow_frequency_rad_s,
+    );
+    t.output(
+        "stability.slow_damping",
+        "1/s",
+        "Damping exponent of the slow mode (negative: damped)",
+        |o| o.stability.slow_damping_1_s,
+    );
+    t.output(
+        "stability.yaw_of_repose",
+        "rad",
+        "Yaw of repose 2 I_x p g cos(gamma) / (rho S d V^3 C_M,alpha) (McCoy), clamped to +-pi/2",
+        |o| o.stability.yaw_of_repose_rad,
+    );
     t.status("status.impact", "True once the vehicle has reached the ground (altitude 0); the step that hits it ends there with fmi2Discard", |o| b(o.impact));
     t.status(
         "status.tumbling",
