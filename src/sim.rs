@@ -11,6 +11,10 @@ use crate::dynamics::{
 use crate::environment::{AtmosphereModel, EarthModel, Geodetic};
 use crate::integrator::{self, Control, IntegrationError, Method, SolverSettings, StepStatistics};
 use crate::thermal::{self, ThermalCondition, ThermalError, ThermalOptions, ThermalState};
+use crate::vehicle::mass_model::{
+    check_cg_inside_body, check_inertia_triangle, layered_mass_properties, LayeredMass,
+    MassModelError,
+};
 use crate::vehicle::{BodyShape, GeometryError, MassProperties};
 
 /// Vehicle description (the `vehicle.*` parameters).
@@ -31,6 +35,21 @@ pub struct VehicleParameters {
     /// Use the inertias of a homogeneous body of this shape (about its own centroid).
     pub inertia_from_shape: bool,
     /// Explicit principal inertias (I_x, I_y, I_z), kg·m², used when `inertia_from_shape` is false.
+    pub inertia_kg_m2: [f64; 3],
+    /// Build mass, cg and inertias from the layered model `mass_model` instead (overrides
+    /// `mass_kg`, `cg_to_length`, `inertia_from_shape` and `inertia_kg_m2`).
+    pub layered_mass: bool,
+    /// Layered mass model: shell, core and fill (used when `layered_mass`).
+    pub mass_model: LayeredMass,
+}
+
+/// The mass properties a run uses: mass, centre of gravity and principal inertias about it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EffectiveMass {
+    pub mass_kg: f64,
+    /// Centre of gravity, m behind the nose tip.
+    pub cg_from_nose_m: f64,
+    /// (I_x, I_y, I_z), kg·m².
     pub inertia_kg_m2: [f64; 3],
 }
 
@@ -119,6 +138,8 @@ impl Default for Parameters {
                 cg_to_length: 0.7,
                 inertia_from_shape: true,
                 inertia_kg_m2: DEFAULT_INERTIA_KG_M2,
+                layered_mass: false,
+                mass_model: DEFAULT_LAYERED_MASS,
             },
             initial: InitialConditions {
                 altitude_m: 0.0,
@@ -160,6 +181,20 @@ impl Default for Parameters {
 /// [`BodyShape::homogeneous_mass_properties`].
 pub const DEFAULT_INERTIA_KG_M2: [f64; 3] = [100.9, 5231.0, 5231.0];
 
+/// Example layered body for `vehicle.layered_mass`: a 10 mm steel shell (7850 kg/m³) around a
+/// tungsten-alloy core (17 500 kg/m³, radius 0.15 m) from 1.0 m to 2.5 m behind the tip, the rest
+/// filled at 1500 kg/m³ (a dense payload forward moves the cg ahead of the homogeneous centroid,
+/// the thesis's recommended direction for static stability).
+pub const DEFAULT_LAYERED_MASS: LayeredMass = LayeredMass {
+    shell_thickness_m: 0.01,
+    shell_density_kg_m3: 7850.0,
+    core_density_kg_m3: 17_500.0,
+    core_start_m: 1.0,
+    core_length_m: 1.5,
+    core_radius_m: 0.15,
+    fill_density_kg_m3: 1500.0,
+};
+
 /// Default linear coefficients of the thesis vehicle (aero.model = 1), from the modified-Newtonian
 /// closed forms of a 10° sphere-cone with r_n/r_b = 0.13 (validation-references §4: C_Nα = 1.769)
 /// and the thesis's C_A ≈ 0.17 (Ch. 7.1.1); C_Mα from the cone's centre of pressure
@@ -196,6 +231,8 @@ pub enum ParameterError {
     Geometry(#[from] GeometryError),
     #[error(transparent)]
     Thermal(#[from] ThermalError),
+    #[error(transparent)]
+    MassModel(#[from] MassModelError),
 }
 
 /// Failures during a step.
@@ -292,6 +329,8 @@ pub struct Simulator {
     mass: MassProperties,
     state: RunState,
     tumble_threshold_rad: f64,
+    /// Centre of gravity in use, m behind the nose tip.
+    cg_from_nose_m: f64,
 }
 
 fn check(
@@ -348,25 +387,6 @@ impl Parameters {
             check("vehicle.inertia_x", ix, ix > 0.0, "(0, inf) kg m2")?;
             check("vehicle.inertia_y", iy, iy > 0.0, "(0, inf) kg m2")?;
             check("vehicle.inertia_z", iz, iz > 0.0, "(0, inf) kg m2")?;
-            // Triangle inequality of principal inertias of a rigid body.
-            check(
-                "vehicle.inertia_x",
-                ix,
-                ix <= (iy + iz) * (1.0 + 1e-12),
-                "I_x <= I_y + I_z (rigid-body triangle inequality)",
-            )?;
-            check(
-                "vehicle.inertia_y",
-                iy,
-                iy <= (ix + iz) * (1.0 + 1e-12),
-                "I_y <= I_x + I_z (rigid-body triangle inequality)",
-            )?;
-            check(
-                "vehicle.inertia_z",
-                iz,
-                iz <= (ix + iy) * (1.0 + 1e-12),
-                "I_z <= I_x + I_y (rigid-body triangle inequality)",
-            )?;
         }
         BodyShape::sphere_cone_cylinder(
             v.diameter_m,
@@ -546,15 +566,13 @@ impl Parameters {
         }
     }
 
-    fn aero_model(&self) -> AeroChoice {
+    fn aero_model(&self, cg_from_nose_m: f64) -> AeroChoice {
         match self.aero.model {
             0 => AeroChoice::None(Vacuum),
             _ => AeroChoice::Coefficients(CoefficientModel {
                 coefficients: self.aero.coefficients,
                 reference_length_m: self.vehicle.diameter_m,
-                cg_from_nose_m: self.vehicle.cg_to_length
-                    * self.vehicle.length_to_diameter
-                    * self.vehicle.diameter_m,
+                cg_from_nose_m,
             }),
         }
     }
@@ -571,7 +589,45 @@ impl Parameters {
         }
     }
 
-    /// Mass properties in use: homogeneous-body values or the explicit ones.
+    /// The body shape described by the `vehicle.*` parameters.
+    pub fn body_shape(&self) -> Result<BodyShape, ParameterError> {
+        let v = &self.vehicle;
+        Ok(BodyShape::sphere_cone_cylinder(
+            v.diameter_m,
+            v.length_to_diameter,
+            v.nose_radius_ratio,
+            v.cone_half_angle_rad,
+        )?)
+    }
+
+    /// Mass, cg and inertias in use: the layered model, or the given mass and cg with the
+    /// homogeneous-body or explicit inertias. Checks the triangle inequality and that the cg lies
+    /// inside the body.
+    pub fn effective_mass(&self) -> Result<EffectiveMass, ParameterError> {
+        let v = &self.vehicle;
+        let shape = self.body_shape()?;
+        let m = if v.layered_mass {
+            let lm = layered_mass_properties(&shape, &v.mass_model)?;
+            EffectiveMass {
+                mass_kg: lm.mass_kg,
+                cg_from_nose_m: lm.cg_from_nose_m,
+                inertia_kg_m2: [lm.inertia_x_kg_m2, lm.inertia_y_kg_m2, lm.inertia_y_kg_m2],
+            }
+        } else {
+            let mp = self.mass_properties()?;
+            EffectiveMass {
+                mass_kg: v.mass_kg,
+                cg_from_nose_m: v.cg_to_length * shape.length_m,
+                inertia_kg_m2: [mp.inertia_x_kg_m2, mp.inertia_y_kg_m2, mp.inertia_z_kg_m2],
+            }
+        };
+        check_cg_inside_body(&shape, m.cg_from_nose_m)?;
+        let [ix, iy, iz] = m.inertia_kg_m2;
+        check_inertia_triangle(ix, iy, iz)?;
+        Ok(m)
+    }
+
+    /// Mass properties of the shape: homogeneous-body values, or the explicit inertias.
     pub fn mass_properties(&self) -> Result<MassProperties, ParameterError> {
         let v = &self.vehicle;
         let shape = BodyShape::sphere_cone_cylinder(
@@ -627,16 +683,17 @@ impl Simulator {
     /// Build a simulator at t = `start_time_s` from validated parameters.
     pub fn new(params: Parameters, start_time_s: f64) -> Result<Self, ParameterError> {
         params.validate()?;
-        let mass = params.mass_properties()?;
-        let inertia = Vector3::new(
-            mass.inertia_x_kg_m2,
-            mass.inertia_y_kg_m2,
-            mass.inertia_z_kg_m2,
-        );
+        let mut mass = params.mass_properties()?;
+        let eff = params.effective_mass()?;
+        mass.mass_kg = eff.mass_kg;
+        mass.inertia_x_kg_m2 = eff.inertia_kg_m2[0];
+        mass.inertia_y_kg_m2 = eff.inertia_kg_m2[1];
+        mass.inertia_z_kg_m2 = eff.inertia_kg_m2[2];
+        let inertia = Vector3::from(eff.inertia_kg_m2);
         let axisymmetric = (inertia.y - inertia.z).abs() <= 1e-12 * inertia.y.max(inertia.z);
         let earth = params.earth_model();
         let body = RigidBody {
-            mass_kg: params.vehicle.mass_kg,
+            mass_kg: eff.mass_kg,
             inertia_kg_m2: inertia,
             frame: if axisymmetric {
                 AttitudeFrame::NonRolling
@@ -646,7 +703,7 @@ impl Simulator {
             earth,
             gravity: params.environment.gravity,
             atmosphere: params.atmosphere_model(),
-            aero: params.aero_model(),
+            aero: params.aero_model(eff.cg_from_nose_m),
             inputs: ExternalInputs::default(),
             thermal: params.thermal,
             ablating: params.thermal.ablation && params.vehicle.nose_radius_ratio > 0.0,
@@ -699,6 +756,7 @@ impl Simulator {
                 stats: StepStatistics::default(),
             },
             tumble_threshold_rad: tumble,
+            cg_from_nose_m: eff.cg_from_nose_m,
         };
         sim.state.tumbling = sim.outputs().alpha_total_rad > tumble;
         Ok(sim)
@@ -747,7 +805,7 @@ impl Simulator {
         self.params.aero = params.aero;
         self.params.solver = params.solver;
         self.params.tumble_threshold_rad = params.tumble_threshold_rad;
-        self.body.aero = self.params.aero_model();
+        self.body.aero = self.params.aero_model(self.cg_from_nose_m);
         self.settings = self.params.solver_settings();
         self.tumble_threshold_rad = params.tumble_threshold_rad;
         self.state.h_next_s = self.state.h_next_s.min(self.settings.max_step_s);

@@ -369,3 +369,60 @@ fn two_instances_in_two_threads_are_bit_identical_to_sequential() {
     let b = std::thread::spawn(|| run(0.03));
     assert_eq!((a.join().unwrap(), b.join().unwrap()), seq);
 }
+
+#[test]
+fn inertias_violating_the_triangle_inequality_are_refused_by_name() {
+    let mut i = new_instance();
+    i.set(
+        VarType::Boolean,
+        &[vr("vehicle.inertia_from_shape")],
+        &[0.0],
+    );
+    i.set(
+        VarType::Real,
+        &[
+            vr("vehicle.inertia_x"),
+            vr("vehicle.inertia_y"),
+            vr("vehicle.inertia_z"),
+        ],
+        &[10.0, 1.0, 1.0],
+    );
+    i.enter_initialization_mode();
+    assert_eq!(i.exit_initialization_mode(), Status::Error);
+    let m = last_message(&mut i);
+    assert!(
+        m.contains("vehicle.inertia_x = 10") && m.contains("vehicle.inertia_y = 1"),
+        "{m}"
+    );
+    assert_eq!(i.model_state(), ModelState::InitializationMode);
+}
+
+#[test]
+fn layered_mass_model_is_visible_as_calculated_parameters() {
+    let mut i = new_instance();
+    let ids = [
+        vr("vehicle.derived.mass"),
+        vr("vehicle.derived.cg_to_length"),
+        vr("vehicle.derived.inertia_x"),
+    ];
+    i.enter_initialization_mode();
+    let mut homogeneous = [0.0; 3];
+    assert_eq!(i.get(VarType::Real, &ids, &mut homogeneous), Status::Ok);
+    assert_eq!(homogeneous[0], 2000.0);
+    assert!((homogeneous[1] - 0.7).abs() < 1e-12);
+    assert_eq!(
+        i.set(VarType::Boolean, &[vr("vehicle.layered_mass")], &[1.0]),
+        Status::Ok
+    );
+    let mut layered = [0.0; 3];
+    assert_eq!(i.get(VarType::Real, &ids, &mut layered), Status::Ok);
+    // The example layered body (steel shell, tungsten core forward) is heavier and nose-heavy.
+    assert!(layered[0] > 1000.0 && layered[1] < 0.577, "{layered:?}");
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    assert_eq!(
+        i.set(VarType::Real, &[vr("vehicle.derived.mass")], &[1.0]),
+        Status::Error
+    );
+    let m = last_message(&mut i);
+    assert!(m.contains("calculated parameter"), "{m}");
+}

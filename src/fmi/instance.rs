@@ -464,11 +464,24 @@ impl Instance {
             } else {
                 None
             };
+            let need_mass = vars.iter().any(|v| matches!(v.access, Access::Derived(_)));
+            let mass = if need_mass {
+                Some(
+                    self.params
+                        .effective_mass()
+                        .map_err(|e| (Status::Error, e.to_string()))?,
+                )
+            } else {
+                None
+            };
             for (v, o) in vars.iter().zip(out.iter_mut()) {
                 *o = match v.access {
                     Access::Param { get, .. } => get(&self.params),
                     Access::Input { get, .. } => get(&self.inputs),
                     Access::Output(get) => get(outputs.as_ref().expect("computed above")),
+                    Access::Derived(get) => {
+                        get(mass.as_ref().expect("computed above"), &self.params)
+                    }
                     Access::Time => self.sim.as_ref().map_or(self.start_time_s, |s| s.time_s()),
                 };
             }
@@ -490,6 +503,7 @@ impl Instance {
                     v.name,
                     match v.causality {
                         Causality::Output => "output",
+                        Causality::CalculatedParameter => "calculated parameter",
                         _ => "independent variable",
                     }
                 ))

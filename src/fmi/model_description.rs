@@ -49,6 +49,7 @@ fn fmt_real(x: f64) -> String {
 fn causality(v: &Variable) -> &'static str {
     match v.causality {
         Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Independent => "independent",
@@ -204,6 +205,7 @@ pub fn model_description_xml() -> String {
     );
     let _ = writeln!(x, "  <ModelVariables>");
     let mut outputs = Vec::new();
+    let mut calculated = Vec::new();
     for (i, v) in table().iter().enumerate() {
         let index = i + 1;
         let mut attrs = format!(
@@ -214,11 +216,14 @@ pub fn model_description_xml() -> String {
             causality(v),
             variability(v)
         );
-        if v.causality == Causality::Parameter {
-            attrs.push_str(r#" initial="exact""#);
-        }
-        if v.causality == Causality::Output {
-            outputs.push(index);
+        match v.causality {
+            Causality::Parameter => attrs.push_str(r#" initial="exact""#),
+            Causality::CalculatedParameter => {
+                attrs.push_str(r#" initial="calculated""#);
+                calculated.push(index);
+            }
+            Causality::Output => outputs.push(index),
+            _ => {}
         }
         let start = v.start();
         let mut type_attrs = String::new();
@@ -279,7 +284,9 @@ pub fn model_description_xml() -> String {
     }
     let _ = writeln!(x, "    </Outputs>");
     let _ = writeln!(x, "    <InitialUnknowns>");
-    for i in &outputs {
+    let mut initial: Vec<usize> = outputs.iter().chain(calculated.iter()).copied().collect();
+    initial.sort_unstable();
+    for i in &initial {
         let _ = writeln!(x, r#"      <Unknown index="{i}"/>"#);
     }
     let _ = writeln!(x, "    </InitialUnknowns>");

@@ -8,7 +8,7 @@
 use std::sync::OnceLock;
 
 use crate::dynamics::ExternalInputs;
-use crate::sim::{Outputs, Parameters};
+use crate::sim::{EffectiveMass, Outputs, Parameters};
 
 /// FMI base type.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -22,6 +22,8 @@ pub enum VarType {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
+    /// Computed from parameters (initial = calculated).
+    CalculatedParameter,
     Input,
     Output,
     Independent,
@@ -49,6 +51,8 @@ pub enum Access {
         set: fn(&mut ExternalInputs, f64),
     },
     Output(fn(&Outputs) -> f64),
+    /// A calculated parameter: the mass properties in use.
+    Derived(fn(&EffectiveMass, &Parameters) -> f64),
     Time,
 }
 
@@ -282,6 +286,27 @@ impl Builder {
         );
     }
 
+    fn derived(
+        &mut self,
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&EffectiveMass, &Parameters) -> f64,
+    ) {
+        self.push(
+            name,
+            VarType::Real,
+            Causality::CalculatedParameter,
+            Variability::Fixed,
+            unit,
+            description,
+            None,
+            None,
+            &[],
+            Access::Derived(get),
+        );
+    }
+
     fn status(&mut self, name: &'static str, description: &'static str, get: fn(&Outputs) -> f64) {
         self.push(
             name,
@@ -414,6 +439,107 @@ fn build() -> Vec<Variable> {
     );
     t.param("vehicle.inertia_y", "kg.m2", "Principal inertia I_y about the body y axis, used when vehicle.inertia_from_shape is false", pos, None, false, |p| p.vehicle.inertia_kg_m2[1], |p, v| p.vehicle.inertia_kg_m2[1] = v);
     t.param("vehicle.inertia_z", "kg.m2", "Principal inertia I_z about the body z axis, used when vehicle.inertia_from_shape is false", pos, None, false, |p| p.vehicle.inertia_kg_m2[2], |p, v| p.vehicle.inertia_kg_m2[2] = v);
+    t.flag("vehicle.layered_mass", "True: mass, cg and inertias come from the layered mass model vehicle.mass_model.* (overriding vehicle.mass, vehicle.cg_to_length and the inertias)", |p| b(p.vehicle.layered_mass), |p, v| p.vehicle.layered_mass = v != 0.0);
+    t.param(
+        "vehicle.mass_model.shell_thickness",
+        "m",
+        "Layered model: radial wall thickness of the shell (side wall, no base plate)",
+        Some(0.0),
+        None,
+        false,
+        |p| p.vehicle.mass_model.shell_thickness_m,
+        |p, v| p.vehicle.mass_model.shell_thickness_m = v,
+    );
+    t.param(
+        "vehicle.mass_model.shell_density",
+        "kg/m3",
+        "Layered model: shell density",
+        Some(0.0),
+        None,
+        false,
+        |p| p.vehicle.mass_model.shell_density_kg_m3,
+        |p, v| p.vehicle.mass_model.shell_density_kg_m3 = v,
+    );
+    t.param(
+        "vehicle.mass_model.core_density",
+        "kg/m3",
+        "Layered model: density of the cylindrical core on the axis",
+        Some(0.0),
+        None,
+        false,
+        |p| p.vehicle.mass_model.core_density_kg_m3,
+        |p, v| p.vehicle.mass_model.core_density_kg_m3 = v,
+    );
+    t.param(
+        "vehicle.mass_model.core_start",
+        "m",
+        "Layered model: axial start of the core behind the nose tip",
+        Some(0.0),
+        None,
+        false,
+        |p| p.vehicle.mass_model.core_start_m,
+        |p, v| p.vehicle.mass_model.core_start_m = v,
+    );
+    t.param(
+        "vehicle.mass_model.core_length",
+        "m",
+        "Layered model: axial length of the core",
+        Some(0.0),
+        None,
+        false,
+        |p| p.vehicle.mass_model.core_length_m,
+        |p, v| p.vehicle.mass_model.core_length_m = v,
+    );
+    t.param(
+        "vehicle.mass_model.core_radius",
+        "m",
+        "Layered model: core radius (clipped to the shell's inner surface)",
+        Some(0.0),
+        None,
+        false,
+        |p| p.vehicle.mass_model.core_radius_m,
+        |p, v| p.vehicle.mass_model.core_radius_m = v,
+    );
+    t.param(
+        "vehicle.mass_model.fill_density",
+        "kg/m3",
+        "Layered model: density of the rest of the interior (may be 0)",
+        Some(0.0),
+        None,
+        false,
+        |p| p.vehicle.mass_model.fill_density_kg_m3,
+        |p, v| p.vehicle.mass_model.fill_density_kg_m3 = v,
+    );
+    t.derived(
+        "vehicle.derived.mass",
+        "kg",
+        "Mass in use (vehicle.mass, or the layered model's)",
+        |m, _| m.mass_kg,
+    );
+    t.derived(
+        "vehicle.derived.cg_to_length",
+        "1",
+        "Centre of gravity in use, as a fraction of the length behind the nose tip",
+        |m, p| m.cg_from_nose_m / (p.vehicle.length_to_diameter * p.vehicle.diameter_m),
+    );
+    t.derived(
+        "vehicle.derived.inertia_x",
+        "kg.m2",
+        "Roll inertia I_x in use (homogeneous body, explicit, or layered)",
+        |m, _| m.inertia_kg_m2[0],
+    );
+    t.derived(
+        "vehicle.derived.inertia_y",
+        "kg.m2",
+        "Inertia I_y about the cg in use",
+        |m, _| m.inertia_kg_m2[1],
+    );
+    t.derived(
+        "vehicle.derived.inertia_z",
+        "kg.m2",
+        "Inertia I_z about the cg in use",
+        |m, _| m.inertia_kg_m2[2],
+    );
     // --- initial conditions ---
     t.param(
         "initial.altitude",

@@ -28,7 +28,7 @@ use std::f64::consts::PI;
 use thiserror::Error;
 
 /// Layered mass distribution inside a [`BodyShape`]. SI units, stations from the nose tip.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LayeredMass {
     /// Radial wall thickness t of the shell, m (`vehicle.mass_model.shell_thickness`).
     pub shell_thickness_m: f64,
