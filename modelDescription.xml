@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{64ed61b2-5813-ed9d-0479-9b7443c07f0b}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{753c3e95-e294-40f4-2fbe-8362d3d89b76}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HyperSpin" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -254,7 +254,7 @@
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="aero.model" valueReference="2" description="Aerodynamic model" causality="parameter" variability="tunable" initial="exact">
-      <Integer min="0" max="3" start="1"/>
+      <Integer min="0" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="aero.coeff.cd0" valueReference="38" description="Zero-yaw drag coefficient C_D0 (reference area pi d^2/4)" causality="parameter" variability="tunable" initial="exact">

@@ -4,6 +4,11 @@ use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use std::sync::Arc;
+
+use crate::aero::magnus::{MagnusModel, MagnusOptions, MagnusReferenceTemperature};
+use crate::aero::newtonian::{AlphaDotReading, NewtonianOptions};
+use crate::aero::surface::{Evaluation, PressureTable, SurfaceGeometry, SurfaceModel};
 use crate::aero::{AeroChoice, CoefficientModel, LinearCoefficients, Vacuum};
 use crate::dynamics::{
     c_ei, idx, AttitudeFrame, ExternalInputs, Kinematics, RigidBody, StateVector, STATE_DIM,
@@ -96,9 +101,23 @@ pub struct EnvironmentParameters {
 /// Aerodynamic options.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AeroParameters {
-    /// 0 none, 1 coefficients (2 embedded Newtonian and 3 modified Newtonian: later).
+    /// 0 none, 1 coefficients, 2 embedded Newtonian, 3 modified Newtonian.
     pub model: i32,
     pub coefficients: LinearCoefficients,
+    /// 1 table (default), 2 direct surface integration (models 2 and 3).
+    pub evaluation: i32,
+    /// 1 convective time lag carries 1/g* (errata, default), 2 as printed (× g*), App. B.2c/d.
+    pub alphadot_reading: i32,
+    /// 1 Magnus loading integrated along the body about the cg (default), 2 the thesis's printed
+    /// closed forms 4.2.1.7–8 (with the wrong-sign transfer term).
+    pub magnus_model: i32,
+    /// 1 Eckert reference temperature with the boundary-layer edge Mach number (default),
+    /// 2 with the free-stream Mach number (thesis 4.2.1.4 as printed).
+    pub magnus_reference_temperature: i32,
+    /// Side-wall temperature of the Magnus boundary layer, K.
+    pub magnus_wall_temperature_k: f64,
+    /// Ablation side force as a fraction of the normal force (thesis 3.2.2.3), default 0.
+    pub ablation_side_force_ratio: f64,
 }
 
 /// Solver options.
@@ -162,8 +181,14 @@ impl Default for Parameters {
                 exponential_scale_height_m: 7160.0,
             },
             aero: AeroParameters {
-                model: 1,
+                model: 2,
                 coefficients: DEFAULT_COEFFICIENTS,
+                evaluation: 1,
+                alphadot_reading: 1,
+                magnus_model: 1,
+                magnus_reference_temperature: 1,
+                magnus_wall_temperature_k: 4000.0,
+                ablation_side_force_ratio: 0.0,
             },
             solver: SolverParameters {
                 method: 1,
@@ -494,18 +519,47 @@ impl Parameters {
     /// Validate the parameters that may change at a communication point.
     pub fn validate_tunable(&self) -> Result<(), ParameterError> {
         let a = &self.aero;
-        if a.model == 2 || a.model == 3 {
-            return Err(ParameterError::NotImplemented {
-                name: "aero.model",
-                value: a.model as f64,
-                range: "{0 none, 1 coefficients}",
-            });
-        }
         check(
             "aero.model",
             a.model as f64,
-            (0..=1).contains(&a.model),
+            (0..=3).contains(&a.model),
             "{0 none, 1 coefficients, 2 embedded Newtonian, 3 modified Newtonian}",
+        )?;
+        check(
+            "aero.evaluation",
+            a.evaluation as f64,
+            (1..=2).contains(&a.evaluation),
+            "{1 table, 2 direct}",
+        )?;
+        check(
+            "aero.alphadot_reading",
+            a.alphadot_reading as f64,
+            (1..=2).contains(&a.alphadot_reading),
+            "{1 convective lag 1/g* (errata), 2 as printed (x g*)}",
+        )?;
+        check(
+            "aero.magnus.model",
+            a.magnus_model as f64,
+            (1..=2).contains(&a.magnus_model),
+            "{1 integrated loading, 2 thesis closed form}",
+        )?;
+        check(
+            "aero.magnus.reference_temperature",
+            a.magnus_reference_temperature as f64,
+            (1..=2).contains(&a.magnus_reference_temperature),
+            "{1 edge Mach number, 2 free-stream Mach number}",
+        )?;
+        check(
+            "aero.magnus.wall_temperature",
+            a.magnus_wall_temperature_k,
+            a.magnus_wall_temperature_k > 0.0 && a.magnus_wall_temperature_k <= 2.0e4,
+            "(0, 2e4] K",
+        )?;
+        check(
+            "aero.ablation_side_force_ratio",
+            a.ablation_side_force_ratio,
+            (0.0..=1.0).contains(&a.ablation_side_force_ratio),
+            "[0, 1]",
         )?;
         let c = &a.coefficients;
         for (name, x) in [
@@ -566,14 +620,66 @@ impl Parameters {
         }
     }
 
-    fn aero_model(&self, cg_from_nose_m: f64) -> AeroChoice {
-        match self.aero.model {
+    /// The aerodynamic model; `cache` is a pressure table to reuse when it matches.
+    fn aero_model(&self, cg_from_nose_m: f64, cache: Option<&Arc<PressureTable>>) -> AeroChoice {
+        let v = &self.vehicle;
+        let a = &self.aero;
+        match a.model {
             0 => AeroChoice::None(Vacuum),
-            _ => AeroChoice::Coefficients(CoefficientModel {
-                coefficients: self.aero.coefficients,
-                reference_length_m: self.vehicle.diameter_m,
+            1 => AeroChoice::Coefficients(CoefficientModel {
+                coefficients: a.coefficients,
+                reference_length_m: v.diameter_m,
                 cg_from_nose_m,
             }),
+            _ => {
+                let rn = 0.5 * v.nose_radius_ratio * v.diameter_m;
+                let ablating = self.thermal.ablation && rn > 0.0;
+                let geometry = SurfaceGeometry {
+                    diameter_m: v.diameter_m,
+                    length_m: v.length_to_diameter * v.diameter_m,
+                    nose_radius_m: rn,
+                    cone_half_angle_rad: v.cone_half_angle_rad,
+                    cg_from_nose_m,
+                    max_nose_radius_m: if ablating {
+                        (1.5 * rn).min(0.999 * 0.5 * v.diameter_m)
+                    } else {
+                        rn
+                    },
+                };
+                let mut options = if a.model == 3 {
+                    NewtonianOptions::modified_newtonian()
+                } else {
+                    NewtonianOptions::default()
+                };
+                options.alpha_dot = if a.alphadot_reading == 2 {
+                    AlphaDotReading::PrintedTimesGStar
+                } else {
+                    AlphaDotReading::ConvectiveLag
+                };
+                let magnus = MagnusOptions {
+                    model: if a.magnus_model == 2 {
+                        MagnusModel::ThesisClosedForm
+                    } else {
+                        MagnusModel::Integrated
+                    },
+                    reference_temperature: if a.magnus_reference_temperature == 2 {
+                        MagnusReferenceTemperature::FreeStream
+                    } else {
+                        MagnusReferenceTemperature::Edge
+                    },
+                    wall_temperature_k: a.magnus_wall_temperature_k,
+                    ablation_side_force_ratio: a.ablation_side_force_ratio,
+                    ..MagnusOptions::default()
+                };
+                let evaluation = if a.evaluation == 2 {
+                    Evaluation::Direct
+                } else {
+                    Evaluation::Table
+                };
+                AeroChoice::Surface(Box::new(SurfaceModel::new(
+                    geometry, options, magnus, evaluation, cache,
+                )))
+            }
         }
     }
 
@@ -682,6 +788,14 @@ fn dcm_body_from_wind(alpha: f64, beta: f64) -> Matrix3<f64> {
 impl Simulator {
     /// Build a simulator at t = `start_time_s` from validated parameters.
     pub fn new(params: Parameters, start_time_s: f64) -> Result<Self, ParameterError> {
+        Self::build(params, start_time_s, None)
+    }
+
+    fn build(
+        params: Parameters,
+        start_time_s: f64,
+        table: Option<&Arc<PressureTable>>,
+    ) -> Result<Self, ParameterError> {
         params.validate()?;
         let mut mass = params.mass_properties()?;
         let eff = params.effective_mass()?;
@@ -703,7 +817,7 @@ impl Simulator {
             earth,
             gravity: params.environment.gravity,
             atmosphere: params.atmosphere_model(),
-            aero: params.aero_model(eff.cg_from_nose_m),
+            aero: params.aero_model(eff.cg_from_nose_m, table),
             inputs: ExternalInputs::default(),
             thermal: params.thermal,
             ablating: params.thermal.ablation && params.vehicle.nose_radius_ratio > 0.0,
@@ -769,8 +883,15 @@ impl Simulator {
         start_time_s: f64,
         cache: Option<&Simulator>,
     ) -> Result<Self, ParameterError> {
-        let _ = cache;
-        Self::new(params, start_time_s)
+        Self::build(params, start_time_s, cache.and_then(|c| c.pressure_table()))
+    }
+
+    /// The pressure table in use, if any.
+    pub fn pressure_table(&self) -> Option<&Arc<PressureTable>> {
+        match &self.body.aero {
+            AeroChoice::Surface(m) => m.table.as_ref(),
+            _ => None,
+        }
     }
 
     pub fn parameters(&self) -> &Parameters {
@@ -802,10 +923,14 @@ impl Simulator {
     /// threshold) at a communication point. The fixed parameters of `params` are ignored.
     pub fn set_tunable(&mut self, params: &Parameters) -> Result<(), ParameterError> {
         params.validate_tunable()?;
+        let aero_changed = self.params.aero != params.aero;
         self.params.aero = params.aero;
         self.params.solver = params.solver;
         self.params.tumble_threshold_rad = params.tumble_threshold_rad;
-        self.body.aero = self.params.aero_model(self.cg_from_nose_m);
+        if aero_changed {
+            let table = self.pressure_table().cloned();
+            self.body.aero = self.params.aero_model(self.cg_from_nose_m, table.as_ref());
+        }
         self.settings = self.params.solver_settings();
         self.tumble_threshold_rad = params.tumble_threshold_rad;
         self.state.h_next_s = self.state.h_next_s.min(self.settings.max_step_s);

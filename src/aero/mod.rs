@@ -14,6 +14,9 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+pub mod magnus;
+pub mod newtonian;
+pub mod surface;
 pub mod table;
 
 /// Flow state seen by an aerodynamic model.
@@ -226,12 +229,14 @@ impl AeroModel for CoefficientModel {
 }
 
 /// The aerodynamic model selected for a run (the `aero.model` enumeration).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone)]
 pub enum AeroChoice {
     /// 0: vacuum.
     None(Vacuum),
     /// 1: constant linear-theory coefficients.
     Coefficients(CoefficientModel),
+    /// 2: Embedded Newtonian, 3: modified Newtonian (surface pressure + Magnus).
+    Surface(Box<surface::SurfaceModel>),
 }
 
 impl AeroModel for AeroChoice {
@@ -240,12 +245,14 @@ impl AeroModel for AeroChoice {
         match self {
             AeroChoice::None(m) => m.loads(input),
             AeroChoice::Coefficients(m) => m.loads(input),
+            AeroChoice::Surface(m) => m.loads(input),
         }
     }
     fn coefficients(&self, input: &AeroInput) -> AeroCoefficients {
         match self {
             AeroChoice::None(m) => m.coefficients(input),
             AeroChoice::Coefficients(m) => m.coefficients(input),
+            AeroChoice::Surface(m) => m.coefficients(input),
         }
     }
 }

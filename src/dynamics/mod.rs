@@ -84,7 +84,7 @@ pub struct ExternalInputs {
 }
 
 /// Everything the right-hand side needs besides the state.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct RigidBody {
     pub mass_kg: f64,
     /// Principal inertias (I_x, I_y, I_z), kg·m².

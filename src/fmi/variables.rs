@@ -335,8 +335,40 @@ fn b(x: bool) -> f64 {
 pub const AERO_MODELS: &[(i32, &str)] = &[
     (0, "none (vacuum)"),
     (1, "linear coefficients"),
-    (2, "embedded Newtonian (not yet implemented)"),
-    (3, "modified Newtonian (not yet implemented)"),
+    (2, "embedded Newtonian with Magnus (thesis Ch. 4, App. B)"),
+    (3, "modified Newtonian with Magnus"),
+];
+/// Enumeration of `aero.evaluation`.
+pub const EVALUATIONS: &[(i32, &str)] = &[
+    (1, "table built at initialization"),
+    (2, "direct surface integration"),
+];
+/// Enumeration of `aero.alphadot_reading`.
+pub const ALPHADOT_READINGS: &[(i32, &str)] = &[
+    (
+        1,
+        "convective time lag carries 1/g* (errata of App. B.2c/d)",
+    ),
+    (2, "as printed in App. B.2c/d (x g*)"),
+];
+/// Enumeration of `aero.magnus.model`.
+pub const MAGNUS_MODELS: &[(i32, &str)] = &[
+    (
+        1,
+        "loading 4.2.1.1-2 integrated along the body about the actual cg",
+    ),
+    (
+        2,
+        "thesis closed forms 4.2.1.7-8 as printed (wrong-sign transfer term)",
+    ),
+];
+/// Enumeration of `aero.magnus.reference_temperature`.
+pub const MAGNUS_TEMPERATURES: &[(i32, &str)] = &[
+    (
+        1,
+        "Eckert reference temperature with the boundary-layer edge Mach number",
+    ),
+    (2, "with the free-stream Mach number"),
 ];
 /// Enumeration of `environment.atmosphere`.
 pub const ATMOSPHERES: &[(i32, &str)] = &[

@@ -1,0 +1,1570 @@
+//! Newtonian surface-pressure models and their integration into aerodynamic coefficients.
+//!
+//! Two pressure models are available ([`PressureModel`]):
+//!
+//! * **Modified Newtonian** — `C_p = C_pmax sin²δ` on windward elements, 0 in the shadow
+//!   (`sin δ ≤ 0`).
+//! * **Embedded Newtonian** (Ericsson; thesis Eqs. 4.1.1.1–4.1.1.15 with the readings of
+//!   `thesis-errata.md`) — the nose's blast wave and entropy layer modify the Newtonian pressure
+//!   on the cone and cylinder. This is the default.
+//!
+//! Both are integrated over the actual body ([`BodyShape`] segments plus the base disk) with the
+//! surface element `dS = r dφ ds`, `ds` the meridian arc length, including the spherical cap.
+//!
+//! # Frame, signs and normalisation
+//! The loads are computed in the plane of the total angle of attack `α_t ∈ [0, π]`, in a
+//! roll-aligned body frame: x along the symmetry axis towards the nose, the air-relative velocity
+//! of the vehicle along `v̂ = (cos α_t, 0, sin α_t)`, so the windward meridian is +z. The meridian
+//! angle φ is measured so that `sin φ = +1` on the windward meridian (thesis 4.1.1.2, errata). A
+//! surface point at station `s` (m behind the nose tip) and radius `r` has outward normal
+//! `n = n_x x̂ + n_r (cos φ ŷ + sin φ ẑ)`, with `n_x = sin θ_E`, `n_r = cos θ_E`, θ_E the local
+//! body angle (90° at the nose tip, θ_c on the cone, 0 on the cylinder; the base disk has
+//! `n_x = −1`, `n_r = 0`).
+//!
+//! Reference area `S = π d²/4`, reference length `d` (base diameter). Rates are normalised
+//! with d/V: `q̂ = q d/V`, `α̇ d/V`. Thesis App. B uses `q d/U∞`, which is the same quantity
+//! (U∞ = V), so the thesis's damping `C_mθ̇` (Fig. 12) compares directly with
+//! [`Coefficients::cm_damping`]; linear-theory forms written with `q d/(2V)` (thesis Eq. 6.2.1)
+//! need a factor 2: `C_m per (q d/2V) = 2 × C_m per (q d/V)`.
+//!
+//! * `C_A = (1/S) ∮ C_p n_x dS` (positive = drag-like; force `−q̄ S C_A x̂`),
+//! * `C_N = (1/S) ∮ C_p n_r sin φ dS` (force `+q̄ S C_N n̂`, `n̂ = −ẑ` points away from the
+//!   windward side),
+//! * `C_m = −(1/(S d)) ∮ C_p sin φ [(s − s_cg) n_r + r n_x] dS` about the centre of gravity
+//!   `s_cg`, positive nose-up (increasing α_t; moment vector along `v̂ × x̂`). This is thesis
+//!   4.1.2.1 with the lever arm `(x − x_cg) cos θ_E + r sin θ_E` (the errata's reading of the
+//!   `r tan θ_E` term, written without the `tan θ_E` singularity on the cap).
+//! * `x_cp = s_cg − C_m d / C_N`, m behind the nose tip.
+//!
+//! # Local impact angle (Eq. 4.1.1.2, errata reading)
+//! A pitch rate q about the cg (nose-up positive) moves the surface point with velocity
+//! `q [(s − s_cg) ẑ + r sin φ x̂]` relative to the cg, so
+//! ```text
+//! sin δ = v/u = n_x cos α + n_r sin α sin φ + q̂ sin φ [(s − s_cg) n_r + r n_x] / d
+//! ```
+//! which is 4.1.1.2 with the lever-arm term read as `q̂ [(x − x_cg) cos θ_E + r sin θ_E] sin φ/d`.
+//!
+//! # Modified Newtonian
+//! `C_p = C_pmax max(sin δ, 0)²`. `C_pmax` is by default the exact Rayleigh pitot value
+//! `C_pmax = (p₀₂/p∞ − 1) / (γM²/2)` with
+//! `p₀₂/p∞ = [(γ+1)²M²/(4γM² − 2(γ−1))]^{γ/(γ−1)} (1 − γ + 2γM²)/(γ+1)` for `M ≥ 1`
+//! (isentropic `p₀/p∞` below M = 1): 1.8317 at M 10, 1.8385 at M 30, 1.8394 for M → ∞
+//! (validation-references §4). See [`CpMax`].
+//!
+//! # Embedded Newtonian (thesis 4.1.1.1–4.1.1.15)
+//! On cone and cylinder elements (`x = s`, lengths in units of the nose diameter `d_n = 2 r_n`):
+//! ```text
+//! C_pe = C_p0 + C_γ C_pmax max(sin δ, 0)² f*                                     (4.1.1.1)
+//! C_p0 = 0.081 C_Dn^{1/2} / ((x − x_sh)/d_n) − 0.64/M∞²,   x_sh = −Δ             (4.1.1.3)
+//! C_pmax = (γ+3)/(γ+1) [1 − 1.5/((γ+3) M∞²)]                                     (4.1.1.4)
+//! C_γ = 1.01 + 1.31 [ln(10 M sin δ)]^{−7/3}  (M sin δ ≥ 0.4),  1.625 otherwise   (4.1.1.5)
+//! M = M∞ g*^n / f*^{(γ−1)/2},  n = γ (errata) or γ + 2 (printed)                 (4.1.1.6)
+//! √χ* = max(R/d_n − ½, 0) / (R_sh/d_n)                                           (4.1.1.7)
+//! f* = min(1, f0 + 2.75 χ*)                                                      (4.1.1.8)
+//! g* = min(1, 1 − 0.362 √(1 − f0) + 0.6 √χ*)                                     (4.1.1.9)
+//! f0 = 0.17 + (9.65/(M∞ + 8.7))³                                                 (4.1.1.10)
+//! R_sh/d_n = K* C_Dn^{1/4} ((x − x_sh)/d_n)^{1/2}                                (4.1.1.11)
+//! (R/d_n)² = (Δz/d_n)² + 2 (Δz/d_n)(r/d_n) cos α sin φ
+//!            + (r/d_n)² (cos²α sin²φ + cos²φ)                                    (4.1.1.12)
+//! Δz/d_n = (x/d_n) sin α                                                         (4.1.1.13)
+//! K* = 1 + 1.57/(M∞² √C_Dn) X − 5.80/(M∞⁴ C_Dn) X²,  X = (x − x_sh)/d_n          (4.1.1.14)
+//! C_Dn = C_pmax / 2  (hemisphere tip drag on π d_n²/4; errata reading of 4.1.1.15)
+//! ```
+//! Readings and choices (each a named option in [`NewtonianOptions`] where the thesis is
+//! ambiguous):
+//! * **Cap**: the spherical cap carries modified Newtonian pressure `C_pmax sin²δ` (errata
+//!   4.1.1.16–18). Hence `C_γ` is never applied at the stagnation point: it is applied only
+//!   downstream of the cap, on the cone and cylinder (errata "Stagnation C_p = 2.6"); the
+//!   stagnation `C_p` equals `C_pmax` ≈ 1.83. `C_p` jumps at the cap–cone tangency from the
+//!   Newtonian value to the embedded value (the thesis's "pressure recovers as the flow is
+//!   compressed by the conical forebody", Fig. 8); the quadrature treats each segment separately,
+//!   so this is exact in the integration.
+//! * **4.1.1.2** lever arm as above (errata).
+//! * **4.1.1.3/11/14** `x_sh = −Δ` with the stand-off distance Δ of Billig's sphere correlation
+//!   `Δ/r_n = 0.143 exp(3.24/M∞²)` ([`StandOff`]).
+//! * **4.1.1.4** `C_pmax` of the embedded model is the printed approximation by default
+//!   (1.8326 at M 30); [`CpMax`] selects the Rayleigh value or a fixed number. The cap uses the
+//!   same `C_pmax` as the rest of the body.
+//! * **4.1.1.5** θ is the local impact angle δ (errata). To keep `C_p` continuous the switch
+//!   to the constant 1.625 is made where the formula reaches 1.625, `M sin δ = 0.39858`, instead
+//!   of at 0.4 (a change < 0.004 in `C_γ` for `0.39858 < M sin δ < 0.4`). That kink is located
+//!   at every station and made a quadrature breakpoint.
+//! * **4.1.1.6** exponent of g* ([`PostShockMachExponent`]); default γ (errata).
+//! * **4.1.1.7** the numerator `R/d_n − ½` is clipped at zero (errata).
+//! * **4.1.1.8–9** "limited to unity for χ* ≥ 0.302" is implemented as `min(1, ·)` on f* and g*
+//!   separately; this coincides with the printed limit for M∞ → ∞ (f0 = 0.17) and stays
+//!   continuous at finite Mach number.
+//! * **4.1.1.14** the quadratic fit of K* turns over and would become negative far downstream at
+//!   low Mach number; K* is held at its maximum value beyond the turning point
+//!   `X_max = 1.57 M∞² √C_Dn / 11.6` (C¹; never active for the thesis vehicle at M∞ ≥ 30).
+//! * **4.1.1.15** `C_Dn` is the hemisphere tip drag (errata); the printed form with the nose-cone
+//!   half-angle, `C_γ C_pmax sin²θ_c`, is [`TipDragReading::PrintedConeHalfAngle`].
+//! * The correlations are for `3 ≤ M∞`; below `M∞ = 2` they are evaluated at `M∞ = 2`
+//!   ([`EMBEDDED_MACH_FLOOR`]); `C_pmax` always uses the actual Mach number.
+//! * A sharp nose (`r_n = 0`) has no entropy layer: `f* = g* = 1`, `C_p0 = −0.64/M∞²`.
+//!
+//! # Base disk
+//! The base disk (`s = L`, `n = −x̂`) carries `C_p = C_pb + (C_pmax − C_pb) max(sin δ, 0)²`: the
+//! base pressure [`BasePressure`] (default `−1/M∞²`) while it is in the wake, Newtonian impact
+//! pressure when it faces the flow (α_t > 90°), continuous at α_t = 90°.
+//!
+//! # Any attitude: blend to modified Newtonian
+//! The embedded-flow correction describes a nose wake that streams along a body at small
+//! incidence; at large incidence the entropy layer is swept off the leeward side and the
+//! windward side sees the free stream. With `t = (α_t − α₁)/(α₂ − α₁)` clamped to [0, 1] and the
+//! C¹ smoothstep `w = t²(3 − 2t)`,
+//! ```text
+//! C_p = (1 − w) C_pe + w C_p,modified-Newtonian
+//! ```
+//! with `α₁ = θ_c + blend_start_offset_rad` (default θ_c, i.e. 10° for the thesis vehicle) and
+//! `α₂ = α₁ + blend_width_rad` (default 20°, so pure modified Newtonian from 30°). Both models
+//! are continuous and piecewise smooth in α_t, so the loads are continuous (and C¹ wherever the
+//! integrands are) over 0 ≤ α_t ≤ π, including shadowed leeward elements and the base disk
+//! facing the flow.
+//!
+//! # Derivatives (4.1.1.18, 4.1.2.2–3, App. B)
+//! All derivatives are computed in the same surface integration by forward-mode automatic
+//! differentiation of the element pressure (exact derivatives of the integrand; the integral
+//! of the derivative equals the derivative of the integral because the integrand is continuous
+//! across the quadrature breakpoints that move with α):
+//! * `C_Nα`, `C_mα` — total derivative in α_t: attitude change `(C_pα)₁` and nose translation
+//!   `(Δⁱ C_pα)₁` (through Δz and R, 4.1.1.12–13). The blast-wave and nose-shape terms
+//!   `(C_pα)₂`, `(Δⁱ C_pα)₂` vanish for a spherical nose tip (`∂C_Dn/∂α = 0`, B.3).
+//! * `C_mq`, `C_Nq` — derivative in q̂ of the lever-arm term of 4.1.1.2 (B.2a; B.2b vanishes for
+//!   a spherical tip). B.4 is garbled and not used (errata).
+//! * `C_mα̇`, `C_Nα̇` — convective time lag of the nose wake (B.2c; B.2d vanishes for a spherical
+//!   tip): `ΔC_p = −(x_cg/d) G ∂C_p/∂α|_wake` per `α̇ d/V`, where `∂/∂α|_wake` differentiates
+//!   only through the wake geometry (Δz and R) and `G = 1/g*` (errata: the wake reaches station x
+//!   after a lag x/(g* U∞), so the nose displacement `x_cg q` during the lag gives
+//!   `Δz/d_n = (x/d_n)(α − (x_cg/d)(q d/U)/g*)`) or `G = g*` as printed
+//!   ([`AlphaDotReading`]).
+//!
+//! # Quadrature
+//! * Meridian: the cap is integrated in its polar angle η (`s = r_n(1 − cos η)`,
+//!   `r = r_n sin η`, `ds = r_n dη`), which is regular at the tip; cones and cylinders in panels
+//!   graded geometrically in `s + Δ` (the blast wave decays like `1/(s + Δ)`); the base disk in r.
+//!   Gauss–Legendre on each panel ([`Grid`]).
+//! * Circumference: the integrand depends on φ only through `sin φ` and `cos²φ`, so
+//!   `∫_{−π}^{π} = 2 ∫_{−π/2}^{π/2}`. At each station that interval is split at the shadow
+//!   boundary `sin δ = 0` and, for the embedded model, at the rings where the clips of 4.1.1.7–9
+//!   become active (`R = d_n/2`, `f* = 1`, `g* = 1`), all found in closed form (linear or
+//!   quadratic in `sin φ`). Each piece gets Gauss–Legendre nodes in proportion to its length
+//!   (at least [`Grid::phi_min_nodes`]).
+
+use super::super::vehicle::{BodyShape, Segment};
+use std::f64::consts::PI;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+use std::sync::OnceLock;
+
+/// Below this free-stream Mach number the embedded-flow correlations (4.1.1.3, 4.1.1.10,
+/// 4.1.1.14) are evaluated at this value (they were fitted for `M∞ ≥ 3`).
+pub const EMBEDDED_MACH_FLOOR: f64 = 2.0;
+
+/// Free-stream condition.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlowCondition {
+    /// Free-stream Mach number M∞.
+    pub mach: f64,
+    /// Ratio of specific heats γ (1.4 for air).
+    pub gamma: f64,
+}
+
+impl FlowCondition {
+    /// Air (γ = 1.4) at Mach `mach`.
+    pub fn air(mach: f64) -> Self {
+        Self { mach, gamma: 1.4 }
+    }
+}
+
+/// Surface-pressure model (`aero.model` sub-choice).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PressureModel {
+    /// `C_p = C_pmax sin²δ` windward, 0 in shadow.
+    ModifiedNewtonian,
+    /// Ericsson's embedded Newtonian (thesis 4.1.1.1–15, errata readings), blended to modified
+    /// Newtonian at large α_t.
+    #[default]
+    EmbeddedNewtonian,
+}
+
+/// Choice of the stagnation pressure coefficient `C_pmax`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum CpMax {
+    /// Thesis 4.1.1.4 for the embedded model, exact Rayleigh pitot for modified Newtonian.
+    #[default]
+    ModelDefault,
+    /// Exact Rayleigh pitot formula (normal shock + isentropic compression).
+    Rayleigh,
+    /// Thesis Eq. 4.1.1.4, `(γ+3)/(γ+1) [1 − 1.5/((γ+3) M²)]`.
+    Thesis4114,
+    /// A fixed value (e.g. 1.83937, the M → ∞ Rayleigh value for γ = 1.4, for the closed forms of
+    /// validation-references §4).
+    Fixed(f64),
+}
+
+/// Base-disk pressure coefficient while the base is in the wake.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum BasePressure {
+    /// `C_pb = −1/M∞²` (M∞ floored at 1), the usual hypersonic base-pressure estimate
+    /// (vacuum would be `−2/(γ M∞²)`).
+    #[default]
+    MinusInverseMachSquared,
+    /// `C_pb = 0` (the closed forms of validation-references §4 and the thesis's integrals,
+    /// which omit the base).
+    Zero,
+    /// A fixed value.
+    Fixed(f64),
+}
+
+/// Shock stand-off distance Δ used for the shock origin `x_sh = −Δ` (errata 4.1.1.3/11/14).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum StandOff {
+    /// Billig's sphere correlation `Δ/r_n = 0.143 exp(3.24/M∞²)`.
+    #[default]
+    Billig,
+    /// A fixed ratio Δ/r_n.
+    RatioToNoseRadius(f64),
+}
+
+/// Reading of the nose drag coefficient `C_Dn` (4.1.1.15).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TipDragReading {
+    /// Modified-Newtonian drag of the hemispherical tip on its own frontal area, `C_pmax/2`
+    /// (errata 4.1.1.15).
+    #[default]
+    HemisphereTip,
+    /// As printed: `C_γ C_pmax sin²θ_N` with θ_N the nose-cone half-angle (C_γ at `M∞ sin θ_c`).
+    PrintedConeHalfAngle,
+}
+
+/// Exponent n of g* in the post-shock Mach number `M = M∞ g*^n / f*^{(γ−1)/2}` (4.1.1.6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PostShockMachExponent {
+    /// n = γ (errata: isentropic argument).
+    #[default]
+    Gamma,
+    /// n = γ + 2 (as printed).
+    GammaPlusTwo,
+}
+
+/// Reading of the convective-time-lag term (App. B, B.2c).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AlphaDotReading {
+    /// `(Δⁱ C_pα̇)₁ = −(x_cg/d) (1/g*) (Δⁱ C_pα)₁`: the lag x/(g* U∞) carries 1/g* (errata).
+    #[default]
+    ConvectiveLag,
+    /// As printed in B.2c: `−(x_cg/d) g* (Δⁱ C_pα)₁` (reproduces the thesis).
+    PrintedTimesGStar,
+}
+
+/// Quadrature grid (see the module docs). [`Grid::doubled`] doubles every count.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Grid {
+    /// Gauss–Legendre nodes in the cap's polar angle.
+    pub cap_nodes: usize,
+    /// Panels on each cone segment.
+    pub cone_panels: usize,
+    /// Panels on each cylinder segment.
+    pub cylinder_panels: usize,
+    /// Gauss–Legendre nodes per cone/cylinder panel.
+    pub panel_nodes: usize,
+    /// Gauss–Legendre nodes in r on the base disk.
+    pub base_nodes: usize,
+    /// Nodes on the half circumference φ ∈ [−π/2, π/2], shared among its pieces in proportion
+    /// to their length.
+    pub phi_nodes: usize,
+    /// Minimum number of nodes on each circumferential piece.
+    pub phi_min_nodes: usize,
+}
+
+impl Default for Grid {
+    fn default() -> Self {
+        Self {
+            cap_nodes: 10,
+            cone_panels: 5,
+            cylinder_panels: 4,
+            panel_nodes: 6,
+            base_nodes: 6,
+            phi_nodes: 20,
+            phi_min_nodes: 4,
+        }
+    }
+}
+
+impl Grid {
+    /// The same grid with every node and panel count doubled ("halving the grid").
+    pub fn doubled(&self) -> Self {
+        Self {
+            cap_nodes: 2 * self.cap_nodes,
+            cone_panels: 2 * self.cone_panels,
+            cylinder_panels: 2 * self.cylinder_panels,
+            panel_nodes: self.panel_nodes,
+            base_nodes: 2 * self.base_nodes,
+            phi_nodes: 2 * self.phi_nodes,
+            phi_min_nodes: 2 * self.phi_min_nodes,
+        }
+    }
+}
+
+/// Every modelling choice of the pressure model, with the documented defaults.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NewtonianOptions {
+    /// Pressure model; default embedded Newtonian.
+    pub model: PressureModel,
+    /// `C_pmax` (4.1.1.4 or Rayleigh); default: per model.
+    pub cpmax: CpMax,
+    /// Base pressure in the wake; default `−1/M∞²`.
+    pub base_pressure: BasePressure,
+    /// Shock stand-off for `x_sh = −Δ` (4.1.1.3, 11, 14); default Billig.
+    pub standoff: StandOff,
+    /// `C_Dn` reading (4.1.1.15); default hemisphere tip drag.
+    pub tip_drag: TipDragReading,
+    /// Exponent of g* in 4.1.1.6; default γ.
+    pub post_shock_mach_exponent: PostShockMachExponent,
+    /// Time-lag reading of B.2c; default 1/g*.
+    pub alpha_dot: AlphaDotReading,
+    /// Blend start above the cone half-angle, rad (α₁ = θ_c + this); default 0.
+    pub blend_start_offset_rad: f64,
+    /// Blend width, rad (α₂ = α₁ + this); default 20°.
+    pub blend_width_rad: f64,
+    /// Quadrature grid.
+    pub grid: Grid,
+}
+
+impl Default for NewtonianOptions {
+    fn default() -> Self {
+        Self {
+            model: PressureModel::EmbeddedNewtonian,
+            cpmax: CpMax::ModelDefault,
+            base_pressure: BasePressure::MinusInverseMachSquared,
+            standoff: StandOff::Billig,
+            tip_drag: TipDragReading::HemisphereTip,
+            post_shock_mach_exponent: PostShockMachExponent::Gamma,
+            alpha_dot: AlphaDotReading::ConvectiveLag,
+            blend_start_offset_rad: 0.0,
+            blend_width_rad: 20f64.to_radians(),
+            grid: Grid::default(),
+        }
+    }
+}
+
+impl NewtonianOptions {
+    /// Plain modified Newtonian with the default Rayleigh `C_pmax`.
+    pub fn modified_newtonian() -> Self {
+        Self {
+            model: PressureModel::ModifiedNewtonian,
+            ..Self::default()
+        }
+    }
+}
+
+/// Static loads from one surface integration.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StaticLoads {
+    /// Axial-force coefficient C_A (positive drag-like).
+    pub ca: f64,
+    /// Normal-force coefficient C_N (positive away from the windward side).
+    pub cn: f64,
+    /// Pitching-moment coefficient about the cg, positive nose-up.
+    pub cm: f64,
+}
+
+/// Coefficients at one attitude (module-level conventions; rates per d/V).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Coefficients {
+    /// C_A.
+    pub ca: f64,
+    /// C_N.
+    pub cn: f64,
+    /// C_m about the cg.
+    pub cm: f64,
+    /// ∂C_N/∂α_t, per rad.
+    pub cn_alpha: f64,
+    /// ∂C_m/∂α_t, per rad (> 0 statically unstable).
+    pub cm_alpha: f64,
+    /// ∂C_N/∂q̂, q̂ = q d/V.
+    pub cn_q: f64,
+    /// ∂C_m/∂q̂, q̂ = q d/V (damping < 0).
+    pub cm_q: f64,
+    /// C_N per α̇ d/V (time-lag term).
+    pub cn_alphadot: f64,
+    /// C_m per α̇ d/V (time-lag term).
+    pub cm_alphadot: f64,
+    /// Centre of pressure, m behind the nose tip: `s_cg − C_m d/C_N` (at C_N = 0 the limit
+    /// `s_cg − C_mα d/C_Nα`).
+    pub x_cp_m: f64,
+}
+
+impl Coefficients {
+    /// Pitch-damping sum `C_mq + C_mα̇` per d/V (the thesis's `C_mθ̇`, per q d/U∞).
+    pub fn cm_damping(&self) -> f64 {
+        self.cm_q + self.cm_alphadot
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Forward-mode dual number: value and three partials (a: total α, q: q̂, w: α through the wake
+// geometry only).
+
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct D {
+    v: f64,
+    a: f64,
+    q: f64,
+    w: f64,
+}
+
+impl D {
+    const fn c(v: f64) -> Self {
+        Self {
+            v,
+            a: 0.0,
+            q: 0.0,
+            w: 0.0,
+        }
+    }
+    #[inline]
+    fn chain(self, v: f64, k: f64) -> Self {
+        Self {
+            v,
+            a: k * self.a,
+            q: k * self.q,
+            w: k * self.w,
+        }
+    }
+    #[inline]
+    fn sqrt(self) -> Self {
+        let s = self.v.max(0.0).sqrt();
+        let k = if s > 0.0 { 0.5 / s } else { 0.0 };
+        self.chain(s, k)
+    }
+    #[inline]
+    fn ln(self) -> Self {
+        self.chain(self.v.ln(), 1.0 / self.v)
+    }
+    #[inline]
+    fn powf(self, p: f64) -> Self {
+        let y = self.v.powf(p);
+        let k = if self.v != 0.0 { p * y / self.v } else { 0.0 };
+        self.chain(y, k)
+    }
+    #[inline]
+    fn sq(self) -> Self {
+        self * self
+    }
+    #[inline]
+    fn pos(self) -> Self {
+        if self.v > 0.0 {
+            self
+        } else {
+            D::c(0.0)
+        }
+    }
+    #[inline]
+    fn min_c(self, c: f64) -> Self {
+        if self.v < c {
+            self
+        } else {
+            D::c(c)
+        }
+    }
+}
+
+impl Add for D {
+    type Output = D;
+    #[inline]
+    fn add(self, o: D) -> D {
+        D {
+            v: self.v + o.v,
+            a: self.a + o.a,
+            q: self.q + o.q,
+            w: self.w + o.w,
+        }
+    }
+}
+impl Sub for D {
+    type Output = D;
+    #[inline]
+    fn sub(self, o: D) -> D {
+        D {
+            v: self.v - o.v,
+            a: self.a - o.a,
+            q: self.q - o.q,
+            w: self.w - o.w,
+        }
+    }
+}
+impl Mul for D {
+    type Output = D;
+    #[inline]
+    fn mul(self, o: D) -> D {
+        D {
+            v: self.v * o.v,
+            a: self.a * o.v + self.v * o.a,
+            q: self.q * o.v + self.v * o.q,
+            w: self.w * o.v + self.v * o.w,
+        }
+    }
+}
+impl Div for D {
+    type Output = D;
+    #[inline]
+    fn div(self, o: D) -> D {
+        let inv = 1.0 / o.v;
+        let v = self.v * inv;
+        D {
+            v,
+            a: (self.a - v * o.a) * inv,
+            q: (self.q - v * o.q) * inv,
+            w: (self.w - v * o.w) * inv,
+        }
+    }
+}
+impl Neg for D {
+    type Output = D;
+    #[inline]
+    fn neg(self) -> D {
+        D {
+            v: -self.v,
+            a: -self.a,
+            q: -self.q,
+            w: -self.w,
+        }
+    }
+}
+impl Add<f64> for D {
+    type Output = D;
+    #[inline]
+    fn add(self, o: f64) -> D {
+        D {
+            v: self.v + o,
+            ..self
+        }
+    }
+}
+impl Sub<f64> for D {
+    type Output = D;
+    #[inline]
+    fn sub(self, o: f64) -> D {
+        D {
+            v: self.v - o,
+            ..self
+        }
+    }
+}
+impl Mul<f64> for D {
+    type Output = D;
+    #[inline]
+    fn mul(self, k: f64) -> D {
+        D {
+            v: self.v * k,
+            a: self.a * k,
+            q: self.q * k,
+            w: self.w * k,
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Gauss–Legendre rules.
+
+const GL_MAX: usize = 96;
+
+fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
+    let mut x = vec![0.0; n];
+    let mut w = vec![0.0; n];
+    for i in 0..n.div_ceil(2) {
+        // Tricomi initial guess, then Newton on P_n.
+        let mut z = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0, z);
+            for k in 2..=n {
+                let p2 = ((2 * k - 1) as f64 * z * p1 - (k - 1) as f64 * p0) / k as f64;
+                p0 = p1;
+                p1 = p2;
+            }
+            let pn = if n == 0 { 1.0 } else { p1 };
+            let pnm1 = if n == 1 { 1.0 } else { p0 };
+            dp = n as f64 * (z * pn - pnm1) / (z * z - 1.0);
+            let dz = pn / dp;
+            z -= dz;
+            if dz.abs() < 1e-15 {
+                break;
+            }
+        }
+        x[i] = -z;
+        x[n - 1 - i] = z;
+        let wi = 2.0 / ((1.0 - z * z) * dp * dp);
+        w[i] = wi;
+        w[n - 1 - i] = wi;
+    }
+    (x, w)
+}
+
+/// Rules for n = 1..=GL_MAX (index n − 1), computed once.
+fn gl_rules() -> &'static [(Vec<f64>, Vec<f64>)] {
+    static RULES: OnceLock<Vec<(Vec<f64>, Vec<f64>)>> = OnceLock::new();
+    RULES.get_or_init(|| (1..=GL_MAX).map(gauss_legendre).collect())
+}
+
+fn gl(n: usize) -> (&'static [f64], &'static [f64]) {
+    let r = &gl_rules()[n.clamp(1, GL_MAX) - 1];
+    (&r.0, &r.1)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Flow-dependent constants.
+
+/// Exact Rayleigh pitot pressure coefficient `(p₀₂/p∞ − 1)/(γM²/2)`.
+pub fn cpmax_rayleigh(mach: f64, gamma: f64) -> f64 {
+    let g = gamma.max(1.0 + 1e-9);
+    let m = mach.abs();
+    if m < 1e-6 {
+        return 1.0;
+    }
+    let m2 = m * m;
+    let p0_p = if m >= 1.0 {
+        ((g + 1.0).powi(2) * m2 / (4.0 * g * m2 - 2.0 * (g - 1.0))).powf(g / (g - 1.0))
+            * (1.0 - g + 2.0 * g * m2)
+            / (g + 1.0)
+    } else {
+        (1.0 + 0.5 * (g - 1.0) * m2).powf(g / (g - 1.0))
+    };
+    (p0_p - 1.0) / (0.5 * g * m2)
+}
+
+/// Thesis Eq. 4.1.1.4 (Mach number floored at 1).
+pub fn cpmax_thesis(mach: f64, gamma: f64) -> f64 {
+    let m = mach.abs().max(1.0);
+    (gamma + 3.0) / (gamma + 1.0) * (1.0 - 1.5 / ((gamma + 3.0) * m * m))
+}
+
+/// C_γ of Eq. 4.1.1.5 with the continuous switch described in the module docs.
+fn c_gamma(msin: D) -> D {
+    if msin.v <= cgamma_switch() {
+        return D::c(1.625);
+    }
+    (msin * 10.0).ln().powf(-7.0 / 3.0) * 1.31 + 1.01
+}
+
+fn c_gamma_f64(msin: f64) -> f64 {
+    c_gamma(D::c(msin)).v
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Embedded {
+    dn: f64,
+    standoff_m: f64,
+    c0: f64,
+    m2term: f64,
+    ka: f64,
+    kb: f64,
+    xmax: f64,
+    cdn14: f64,
+    f0: f64,
+    g0: f64,
+    g_exp: f64,
+    f_exp: f64,
+    mach: f64,
+    sharp: bool,
+    lag_reciprocal: bool,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Ctx {
+    cpmax: f64,
+    cpb: f64,
+    d: f64,
+    s_cg: f64,
+    length: f64,
+    blend: D,
+    /// Embedded constants, `None` for pure modified Newtonian (model or blend = 1).
+    emb: Option<Embedded>,
+    sa: D,
+    ca: D,
+    saw: D,
+    caw: D,
+    qhat: D,
+}
+
+fn finite_or(x: f64, fallback: f64) -> f64 {
+    if x.is_finite() {
+        x
+    } else {
+        fallback
+    }
+}
+
+impl Ctx {
+    fn new(
+        body: &BodyShape,
+        s_cg_m: f64,
+        flow: &FlowCondition,
+        alpha_t: f64,
+        q_hat: f64,
+        opts: &NewtonianOptions,
+    ) -> Self {
+        let gamma = if flow.gamma.is_finite() && flow.gamma > 1.0 + 1e-6 {
+            flow.gamma
+        } else {
+            1.4
+        };
+        let mach = finite_or(flow.mach.abs(), 0.0);
+        let alpha = finite_or(alpha_t, 0.0);
+        let q_hat = finite_or(q_hat, 0.0);
+        let embedded_model = opts.model == PressureModel::EmbeddedNewtonian;
+        let cpmax = match opts.cpmax {
+            CpMax::ModelDefault if embedded_model => cpmax_thesis(mach, gamma),
+            CpMax::ModelDefault | CpMax::Rayleigh => cpmax_rayleigh(mach, gamma),
+            CpMax::Thesis4114 => cpmax_thesis(mach, gamma),
+            CpMax::Fixed(v) => finite_or(v, 0.0),
+        };
+        let cpb = match opts.base_pressure {
+            BasePressure::MinusInverseMachSquared => -1.0 / mach.max(1.0).powi(2),
+            BasePressure::Zero => 0.0,
+            BasePressure::Fixed(v) => finite_or(v, 0.0),
+        };
+        // Blend weight (smoothstep in |α_t|).
+        let a1 = body.cone_half_angle_rad.abs() + finite_or(opts.blend_start_offset_rad, 0.0);
+        let width = finite_or(opts.blend_width_rad, 0.0).max(1e-6);
+        let t = (alpha.abs() - a1) / width;
+        let blend = if !embedded_model || t >= 1.0 {
+            D::c(1.0)
+        } else if t <= 0.0 {
+            D::c(0.0)
+        } else {
+            let dt = alpha.signum() / width;
+            D {
+                v: t * t * (3.0 - 2.0 * t),
+                a: 6.0 * t * (1.0 - t) * dt,
+                ..D::c(0.0)
+            }
+        };
+        let emb = if blend.v < 1.0 {
+            let m = mach.max(EMBEDDED_MACH_FLOOR);
+            let rn = body.nose_radius_m.max(0.0);
+            let dn = 2.0 * rn;
+            let sharp = !dn.is_finite() || dn <= 1e-9 * body.diameter_m.abs();
+            let ratio = match opts.standoff {
+                StandOff::Billig => 0.143 * (3.24 / (m * m)).exp(),
+                StandOff::RatioToNoseRadius(r) => finite_or(r, 0.0).max(0.0),
+            };
+            let cdn = match opts.tip_drag {
+                TipDragReading::HemisphereTip => 0.5 * cpmax,
+                TipDragReading::PrintedConeHalfAngle => {
+                    let st = body.cone_half_angle_rad.sin();
+                    c_gamma_f64(m * st.abs()) * cpmax * st * st
+                }
+            }
+            .max(1e-6);
+            let m2 = m * m;
+            let ka = 1.57 / (m2 * cdn.sqrt());
+            let kb = 5.80 / (m2 * m2 * cdn);
+            let f0 = 0.17 + (9.65 / (m + 8.7)).powi(3);
+            Some(Embedded {
+                dn,
+                standoff_m: ratio * rn,
+                c0: 0.081 * cdn.sqrt(),
+                m2term: 0.64 / m2,
+                ka,
+                kb,
+                xmax: ka / (2.0 * kb),
+                cdn14: cdn.powf(0.25),
+                f0,
+                g0: 1.0 - 0.362 * (1.0 - f0).max(0.0).sqrt(),
+                g_exp: match opts.post_shock_mach_exponent {
+                    PostShockMachExponent::Gamma => gamma,
+                    PostShockMachExponent::GammaPlusTwo => gamma + 2.0,
+                },
+                f_exp: 0.5 * (gamma - 1.0),
+                mach: m,
+                sharp,
+                lag_reciprocal: opts.alpha_dot == AlphaDotReading::ConvectiveLag,
+            })
+        } else {
+            None
+        };
+        let (s, c) = alpha.sin_cos();
+        Self {
+            cpmax,
+            cpb,
+            d: body.diameter_m,
+            s_cg: finite_or(s_cg_m, 0.0),
+            length: body.length_m,
+            blend,
+            emb,
+            sa: D { a: c, ..D::c(s) },
+            ca: D { a: -s, ..D::c(c) },
+            saw: D {
+                a: c,
+                w: c,
+                ..D::c(s)
+            },
+            caw: D {
+                a: -s,
+                w: -s,
+                ..D::c(c)
+            },
+            qhat: D {
+                q: 1.0,
+                ..D::c(q_hat)
+            },
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    /// Spherical cap: modified Newtonian.
+    Cap,
+    /// Cone or cylinder: embedded (blended) or modified Newtonian.
+    Lateral,
+    /// Base disk.
+    Base,
+}
+
+/// A ring of the surface at one meridian station.
+#[derive(Debug, Clone, Copy)]
+struct Station {
+    s: f64,
+    r: f64,
+    nx: f64,
+    nr: f64,
+    kind: Kind,
+}
+
+impl Station {
+    /// Lever arm `(s − s_cg) n_r + r n_x`; the moment weight is `sin φ × lever`.
+    #[inline]
+    fn lever(&self, ctx: &Ctx) -> f64 {
+        (self.s - ctx.s_cg) * self.nr + self.r * self.nx
+    }
+}
+
+/// Element pressure: returns C_p and g* (1 where the embedded model is not used).
+#[inline]
+fn element_cp(ctx: &Ctx, st: &Station, u: f64, cos2: f64) -> (D, f64) {
+    let lever = st.lever(ctx);
+    let sin_delta = ctx.ca * st.nx + ctx.sa * (st.nr * u) + ctx.qhat * (u * lever / ctx.d);
+    let imp = sin_delta.pos();
+    let newt = imp.sq() * ctx.cpmax;
+    match st.kind {
+        Kind::Cap => (newt, 1.0),
+        Kind::Base => (newt * (1.0 - ctx.cpb / ctx.cpmax.max(1e-12)) + ctx.cpb, 1.0),
+        Kind::Lateral => {
+            let Some(e) = ctx.emb.as_ref() else {
+                return (newt, 1.0);
+            };
+            let x = st.s + e.standoff_m;
+            let (cp0, fstar, gstar) = if e.sharp {
+                (D::c(-e.m2term), D::c(1.0), D::c(1.0))
+            } else {
+                let xn = x / e.dn;
+                let cp0 = e.c0 / xn - e.m2term;
+                let xk = xn.min(e.xmax);
+                let kstar = 1.0 + e.ka * xk - e.kb * xk * xk;
+                let rsh = kstar * e.cdn14 * xn.sqrt();
+                // 4.1.1.12–13 in units of d_n.
+                let dz = ctx.saw * (st.s / e.dn);
+                let rr = st.r / e.dn;
+                let r2 = dz.sq()
+                    + dz * ctx.caw * (2.0 * rr * u)
+                    + (ctx.caw.sq() * (u * u) + cos2) * (rr * rr);
+                let r2 = if r2.v > 1e-300 { r2 } else { D::c(1e-300) };
+                let num = (r2.sqrt() - 0.5).pos();
+                let sqrt_chi = num * (1.0 / rsh);
+                let fstar = (sqrt_chi.sq() * 2.75 + e.f0).min_c(1.0);
+                let gstar = (sqrt_chi * 0.6 + e.g0).min_c(1.0);
+                (D::c(cp0), fstar, gstar)
+            };
+            let cpe = if imp.v > 0.0 {
+                let mloc = gstar.powf(e.g_exp) / fstar.powf(e.f_exp) * e.mach;
+                let cg = c_gamma(mloc * imp);
+                cp0 + cg * newt * fstar
+            } else {
+                cp0
+            };
+            let cp = cpe * (D::c(1.0) - ctx.blend) + newt * ctx.blend;
+            (cp, gstar.v)
+        }
+    }
+}
+
+/// Accumulated integrals.
+#[derive(Debug, Clone, Copy, Default)]
+struct Acc {
+    ca: D,
+    cn: D,
+    cm: D,
+    cn_ad: f64,
+    cm_ad: f64,
+}
+
+/// Roots of `a u² + b u + c = 0` in (−1, 1), pushed to `out`.
+fn push_roots(a: f64, b: f64, c: f64, out: &mut Vec<f64>) {
+    let scale = a.abs().max(b.abs()).max(c.abs());
+    if scale == 0.0 || !scale.is_finite() {
+        return;
+    }
+    let mut push = |u: f64| {
+        if u.is_finite() && u > -1.0 && u < 1.0 {
+            out.push(u);
+        }
+    };
+    if a.abs() <= 1e-14 * scale {
+        if b != 0.0 {
+            push(-c / b);
+        }
+        return;
+    }
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return;
+    }
+    let sq = disc.sqrt();
+    let qq = -0.5 * (b + b.signum() * sq);
+    if qq != 0.0 {
+        push(qq / a);
+        push(c / qq);
+    } else {
+        push(0.0);
+    }
+}
+
+/// Root of `f` in `[lo, hi]` given `f(lo) = flo`, `f(hi) = fhi` of opposite signs (Illinois
+/// variant of regula falsi, |interval| → 1e-13 relative).
+fn refine_root(
+    f: impl Fn(f64) -> f64,
+    mut lo: f64,
+    mut hi: f64,
+    mut flo: f64,
+    mut fhi: f64,
+) -> f64 {
+    let tol = 1e-13 * (1.0 + lo.abs().max(hi.abs()));
+    let mut side = 0i8;
+    for _ in 0..60 {
+        if (hi - lo).abs() <= tol {
+            break;
+        }
+        let denom = fhi - flo;
+        let mut x = if denom != 0.0 {
+            hi - fhi * (hi - lo) / denom
+        } else {
+            0.5 * (lo + hi)
+        };
+        if !(x > lo.min(hi) && x < lo.max(hi)) {
+            x = 0.5 * (lo + hi);
+        }
+        let fx = f(x);
+        if fx == 0.0 {
+            return x;
+        }
+        if fx * fhi < 0.0 {
+            lo = hi;
+            flo = fhi;
+            hi = x;
+            fhi = fx;
+            if side == -1 {
+                flo *= 0.5;
+            }
+            side = -1;
+        } else {
+            hi = x;
+            fhi = fx;
+            flo *= 0.5;
+            if side == 1 {
+                flo *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// `M sin δ` where 4.1.1.5 switches to the constant 1.625 (the formula equals 1.625 there).
+fn cgamma_switch() -> f64 {
+    static X0: OnceLock<f64> = OnceLock::new();
+    *X0.get_or_init(|| ((0.615f64 / 1.31).powf(-3.0 / 7.0)).exp() / 10.0)
+}
+
+/// Local Mach number × sin δ (argument of C_γ) in plain f64, for locating the C_γ switch.
+fn cgamma_argument(ctx: &Ctx, e: &Embedded, st: &Station, u: f64) -> f64 {
+    let sin_delta =
+        ctx.ca.v * st.nx + ctx.sa.v * st.nr * u + ctx.qhat.v * u * st.lever(ctx) / ctx.d;
+    if e.sharp {
+        return e.mach * sin_delta;
+    }
+    let xn = (st.s + e.standoff_m) / e.dn;
+    let xk = xn.min(e.xmax);
+    let rsh = (1.0 + e.ka * xk - e.kb * xk * xk) * e.cdn14 * xn.sqrt();
+    let dz = ctx.saw.v * st.s / e.dn;
+    let rr = st.r / e.dn;
+    let cw = ctx.caw.v;
+    let r2 = dz * dz + 2.0 * dz * rr * cw * u + (cw * cw * u * u + (1.0 - u * u)) * rr * rr;
+    let sqrt_chi = (r2.max(0.0).sqrt() - 0.5).max(0.0) / rsh;
+    let fstar = (e.f0 + 2.75 * sqrt_chi * sqrt_chi).min(1.0);
+    let gstar = (e.g0 + 0.6 * sqrt_chi).min(1.0);
+    e.mach * gstar.powf(e.g_exp) / fstar.powf(e.f_exp) * sin_delta
+}
+
+/// Adds the points (in u = sin φ) where `M sin δ` crosses the C_γ switch, so that the kink of
+/// 4.1.1.5 is a quadrature breakpoint. `brk` must be sorted; it stays sorted.
+fn cgamma_breakpoints(ctx: &Ctx, st: &Station, brk: &mut Vec<f64>) {
+    let Some(e) = ctx.emb.as_ref() else {
+        return;
+    };
+    let x0 = cgamma_switch();
+    // Bounds of the local Mach number: f0 ≤ f* ≤ 1, g0 ≤ g* ≤ 1.
+    let m_hi = e.mach / e.f0.max(1e-6).powf(e.f_exp);
+    let m_lo = e.mach * e.g0.max(1e-6).powf(e.g_exp);
+    let n0 = brk.len();
+    for k in 0..n0 - 1 {
+        let (ua, ub) = (brk[k], brk[k + 1]);
+        let lever = st.lever(ctx);
+        let sd = |u: f64| ctx.ca.v * st.nx + ctx.sa.v * st.nr * u + ctx.qhat.v * u * lever / ctx.d;
+        let (sa, sb) = (sd(ua), sd(ub));
+        let (smin, smax) = (sa.min(sb), sa.max(sb));
+        if smax * m_hi <= x0 || smin * m_lo >= x0 {
+            continue;
+        }
+        const N: usize = 4;
+        let h = |u: f64| cgamma_argument(ctx, e, st, u) - x0;
+        let mut pa = ua;
+        let mut ha = h(pa);
+        for j in 1..=N {
+            let pb = ua + (ub - ua) * j as f64 / N as f64;
+            let hb = h(pb);
+            if ha * hb < 0.0 {
+                brk.push(refine_root(h, pa, pb, ha, hb));
+            }
+            pa = pb;
+            ha = hb;
+        }
+    }
+    if brk.len() > n0 {
+        brk.sort_by(|x, y| x.total_cmp(y));
+    }
+}
+
+/// Circumferential integral at one station, accumulated with meridian weight `wm`
+/// (dS = r dφ × wm for lateral stations; base: r dr dφ, wm = dr).
+fn integrate_ring(
+    ctx: &Ctx,
+    st: &Station,
+    wm: f64,
+    grid: &Grid,
+    acc: &mut Acc,
+    brk: &mut Vec<f64>,
+) {
+    brk.clear();
+    brk.push(-1.0);
+    brk.push(1.0);
+    let lever = st.lever(ctx);
+    // Shadow boundary: sin δ = A + B u.
+    let a = ctx.ca.v * st.nx;
+    let b = ctx.sa.v * st.nr + ctx.qhat.v * lever / ctx.d;
+    push_roots(0.0, b, a, brk);
+    if st.kind == Kind::Lateral {
+        if let Some(e) = ctx.emb.as_ref().filter(|e| !e.sharp) {
+            // Rings R = R_c: r²sin²α u² − 2Δz r cos α u + (R_c² − Δz² − r²) = 0 (units of d_n).
+            let xn = (st.s + e.standoff_m) / e.dn;
+            let xk = xn.min(e.xmax);
+            let rsh = (1.0 + e.ka * xk - e.kb * xk * xk) * e.cdn14 * xn.sqrt();
+            let dz = ctx.saw.v * st.s / e.dn;
+            let rr = st.r / e.dn;
+            let sw2 = ctx.saw.v * ctx.saw.v;
+            let chi_f = ((1.0 - e.f0) / 2.75).max(0.0).sqrt();
+            let chi_g = ((1.0 - e.g0) / 0.6).max(0.0);
+            for rc in [0.5, 0.5 + rsh * chi_f, 0.5 + rsh * chi_g] {
+                push_roots(
+                    rr * rr * sw2,
+                    -2.0 * dz * rr * ctx.caw.v,
+                    rc * rc - dz * dz - rr * rr,
+                    brk,
+                );
+            }
+        }
+    }
+    brk.sort_by(|x, y| x.total_cmp(y));
+    if st.kind == Kind::Lateral {
+        cgamma_breakpoints(ctx, st, brk);
+    }
+    let lateral_weight = if st.kind == Kind::Base { 1.0 } else { st.r };
+    for k in 0..brk.len() - 1 {
+        let (p0, p1) = (brk[k].asin(), brk[k + 1].asin());
+        let len = p1 - p0;
+        if len <= 1e-12 {
+            continue;
+        }
+        let n = ((grid.phi_nodes as f64 * len / PI).ceil() as usize).max(grid.phi_min_nodes);
+        let (xs, ws) = gl(n);
+        let half = 0.5 * len;
+        let mid = 0.5 * (p0 + p1);
+        for (xi, wi) in xs.iter().zip(ws) {
+            let phi = mid + half * xi;
+            let (u, cphi) = phi.sin_cos();
+            // Factor 2: the other half of the circumference.
+            let w = 2.0 * wi * half * wm * lateral_weight;
+            let (cp, gstar) = element_cp(ctx, st, u, cphi * cphi);
+            let wx = w * st.nx;
+            let wn = w * st.nr * u;
+            let wmo = -w * u * lever;
+            acc.ca = acc.ca + cp * wx;
+            acc.cn = acc.cn + cp * wn;
+            acc.cm = acc.cm + cp * wmo;
+            if cp.w != 0.0 {
+                if let Some(e) = ctx.emb.as_ref() {
+                    let g = if e.lag_reciprocal {
+                        1.0 / gstar.max(1e-6)
+                    } else {
+                        gstar
+                    };
+                    let dcp = -(ctx.s_cg / ctx.d) * g * cp.w;
+                    acc.cn_ad += dcp * wn;
+                    acc.cm_ad += dcp * wmo;
+                }
+            }
+        }
+    }
+}
+
+/// Stations in (s0, s1) where a kink curve of the embedded integrand reaches the windward or
+/// leeward meridian (`sin φ = ±1`): the clip rings of 4.1.1.7–9 (`R = d_n/2`, `f* = 1`,
+/// `g* = 1`, with `R = |Δz ± r cos α|` there) and the C_γ switch of 4.1.1.5. The circumferential
+/// integral behaves like a square root of the distance to such a station, so they become panel
+/// edges with a square-root-removing node map. Found by sampling and bisection.
+#[allow(clippy::too_many_arguments)]
+fn embedded_kink_stations(
+    ctx: &Ctx,
+    s0: f64,
+    s1: f64,
+    r0: f64,
+    slope: f64,
+    nx: f64,
+    nr: f64,
+    off: f64,
+    out: &mut Vec<(f64, bool)>,
+) {
+    let Some(e) = ctx.emb.as_ref() else {
+        return;
+    };
+    let chi_f = ((1.0 - e.f0) / 2.75).max(0.0).sqrt();
+    let chi_g = ((1.0 - e.g0) / 0.6).max(0.0);
+    let (sw, cw) = (ctx.saw.v, ctx.caw.v);
+    let x0 = cgamma_switch();
+    for which in 0..4 {
+        if e.sharp && which < 3 {
+            continue;
+        }
+        for side in [-1.0, 1.0] {
+            let g = |s: f64| {
+                let r = r0 + slope * (s - s0);
+                if which == 3 {
+                    let st = Station {
+                        s,
+                        r,
+                        nx,
+                        nr,
+                        kind: Kind::Lateral,
+                    };
+                    return cgamma_argument(ctx, e, &st, side) - x0;
+                }
+                let xn = (s + e.standoff_m) / e.dn;
+                let xk = xn.min(e.xmax);
+                let rsh = (1.0 + e.ka * xk - e.kb * xk * xk) * e.cdn14 * xn.sqrt();
+                let rc = match which {
+                    0 => 0.5,
+                    1 => 0.5 + rsh * chi_f,
+                    _ => 0.5 + rsh * chi_g,
+                };
+                ((s * sw + side * r * cw) / e.dn).abs() - rc
+            };
+            const N: usize = 24;
+            let mut sa = s0;
+            let mut ga = g(sa);
+            for k in 1..=N {
+                let sb = graded(s0, s1, off, N, k);
+                let gb = g(sb);
+                if ga * gb < 0.0 {
+                    out.push((refine_root(g, sa, sb, ga, gb), true));
+                }
+                sa = sb;
+                ga = gb;
+            }
+        }
+    }
+}
+
+/// Panel boundaries on [s0, s1] graded geometrically in s + off.
+fn graded(s0: f64, s1: f64, off: f64, panels: usize, k: usize) -> f64 {
+    let t = k as f64 / panels as f64;
+    (s0 + off) * ((s1 + off) / (s0 + off)).powf(t) - off
+}
+
+fn integrate(
+    body: &BodyShape,
+    s_cg_m: f64,
+    flow: &FlowCondition,
+    alpha_t: f64,
+    q_hat: f64,
+    opts: &NewtonianOptions,
+) -> (Acc, Ctx) {
+    let ctx = Ctx::new(body, s_cg_m, flow, alpha_t, q_hat, opts);
+    let grid = &opts.grid;
+    let mut acc = Acc::default();
+    let mut brk = Vec::with_capacity(16);
+    let mut edges = Vec::with_capacity(32);
+    let off = ctx
+        .emb
+        .map(|e| e.standoff_m)
+        .unwrap_or(0.0)
+        .max(1e-3 * body.length_m.abs())
+        .max(1e-12);
+    let mut base_radius = 0.0;
+    for seg in &body.segments {
+        match *seg {
+            Segment::SphericalCap { radius_m, s1_m } => {
+                if radius_m.is_nan() || s1_m.is_nan() || radius_m <= 0.0 || s1_m <= 0.0 {
+                    continue;
+                }
+                let eta_t = (1.0 - s1_m / radius_m).clamp(-1.0, 1.0).acos();
+                let (xs, ws) = gl(grid.cap_nodes);
+                for (xi, wi) in xs.iter().zip(ws) {
+                    let eta = 0.5 * eta_t * (xi + 1.0);
+                    let (se, ce) = eta.sin_cos();
+                    let st = Station {
+                        s: radius_m * (1.0 - ce),
+                        r: radius_m * se,
+                        nx: ce,
+                        nr: se,
+                        kind: Kind::Cap,
+                    };
+                    integrate_ring(
+                        &ctx,
+                        &st,
+                        0.5 * eta_t * wi * radius_m,
+                        grid,
+                        &mut acc,
+                        &mut brk,
+                    );
+                }
+                base_radius = radius_m * eta_t.sin();
+            }
+            Segment::Cone { s0_m, s1_m, .. } | Segment::Cylinder { s0_m, s1_m, .. } => {
+                if s0_m.is_nan() || s1_m.is_nan() || s1_m <= s0_m {
+                    continue;
+                }
+                let (r0, r1) = (seg.radius_at_m(s0_m), seg.radius_at_m(s1_m));
+                let slope = (r1 - r0) / (s1_m - s0_m);
+                let theta = slope.atan();
+                let (nx, nr) = theta.sin_cos();
+                let panels = if matches!(seg, Segment::Cone { .. }) {
+                    grid.cone_panels
+                } else {
+                    grid.cylinder_panels
+                }
+                .max(1);
+                let (xs, ws) = gl(grid.panel_nodes);
+                edges.clear();
+                edges.extend((0..=panels).map(|k| (graded(s0_m, s1_m, off, panels, k), false)));
+                embedded_kink_stations(&ctx, s0_m, s1_m, r0, slope, nx, nr, off, &mut edges);
+                edges.sort_by(|x, y| x.0.total_cmp(&y.0));
+                let tol = 1e-10 * (s1_m - s0_m);
+                edges.dedup_by(|x, y| {
+                    let same = (x.0 - y.0).abs() <= tol;
+                    if same {
+                        y.1 |= x.1;
+                    }
+                    same
+                });
+                for k in 0..edges.len() - 1 {
+                    let ((a, sing_a), (b, sing_b)) = (edges[k], edges[k + 1]);
+                    let len = b - a;
+                    for (xi, wi) in xs.iter().zip(ws) {
+                        // t ∈ [0, 1]; near a square-root end point s − a ∝ t² (smoothstep map
+                        // when both ends are singular).
+                        let t = 0.5 * (xi + 1.0);
+                        let (s, jac) = match (sing_a, sing_b) {
+                            (false, false) => (a + len * t, len),
+                            (true, false) => (a + len * t * t, 2.0 * len * t),
+                            (false, true) => {
+                                (b - len * (1.0 - t) * (1.0 - t), 2.0 * len * (1.0 - t))
+                            }
+                            (true, true) => {
+                                (a + len * t * t * (3.0 - 2.0 * t), 6.0 * len * t * (1.0 - t))
+                            }
+                        };
+                        let st = Station {
+                            s,
+                            r: r0 + slope * (s - s0_m),
+                            nx,
+                            nr,
+                            kind: Kind::Lateral,
+                        };
+                        // Arc length ds / cos θ_E.
+                        integrate_ring(&ctx, &st, 0.5 * wi * jac / nr, grid, &mut acc, &mut brk);
+                    }
+                }
+                base_radius = r1;
+            }
+        }
+    }
+    // Base disk at s = L.
+    if base_radius > 0.0 {
+        let (xs, ws) = gl(grid.base_nodes);
+        for (xi, wi) in xs.iter().zip(ws) {
+            let r = 0.5 * base_radius * (xi + 1.0);
+            let st = Station {
+                s: ctx.length,
+                r,
+                nx: -1.0,
+                nr: 0.0,
+                kind: Kind::Base,
+            };
+            // dS = r dr dφ.
+            integrate_ring(
+                &ctx,
+                &st,
+                0.5 * base_radius * wi * r,
+                grid,
+                &mut acc,
+                &mut brk,
+            );
+        }
+    }
+    let sref = 0.25 * PI * ctx.d * ctx.d;
+    let inv_s = 1.0 / sref;
+    let inv_sd = inv_s / ctx.d;
+    acc.ca = acc.ca * inv_s;
+    acc.cn = acc.cn * inv_s;
+    acc.cm = acc.cm * inv_sd;
+    acc.cn_ad *= inv_s;
+    acc.cm_ad *= inv_sd;
+    (acc, ctx)
+}
+
+fn valid_body(body: &BodyShape) -> bool {
+    body.diameter_m.is_finite()
+        && body.diameter_m > 0.0
+        && body.length_m.is_finite()
+        && body.length_m > 0.0
+}
+
+/// Surface pressure coefficient `C_p` on the lateral surface at station `s_m` (m behind the nose
+/// tip, clamped to [0, L]) and meridian angle `phi` (`sin φ = +1` windward), for total angle of
+/// attack `alpha_t` (rad) and pitch rate `q_hat = q d/V`, about a cg at `s_cg_m`. On the cap
+/// this is the modified-Newtonian value, so at the stagnation point (`s = 0`, α_t = 0) it equals
+/// `C_pmax`. Returns 0 for an invalid body.
+#[allow(clippy::too_many_arguments)]
+pub fn pressure_coefficient(
+    body: &BodyShape,
+    s_cg_m: f64,
+    flow: &FlowCondition,
+    alpha_t: f64,
+    q_hat: f64,
+    s_m: f64,
+    phi: f64,
+    opts: &NewtonianOptions,
+) -> f64 {
+    if !valid_body(body) {
+        return 0.0;
+    }
+    let ctx = Ctx::new(body, s_cg_m, flow, alpha_t, q_hat, opts);
+    let s = finite_or(s_m, 0.0).clamp(0.0, body.length_m);
+    let Some(seg) = body
+        .segments
+        .iter()
+        .find(|g| {
+            let (a, b) = g.span_m();
+            s >= a && s <= b
+        })
+        .or(body.segments.last())
+    else {
+        return 0.0;
+    };
+    let st = match *seg {
+        Segment::SphericalCap { radius_m, .. } => {
+            let ce = (1.0 - s / radius_m.max(1e-300)).clamp(-1.0, 1.0);
+            let se = (1.0 - ce * ce).max(0.0).sqrt();
+            Station {
+                s,
+                r: radius_m * se,
+                nx: ce,
+                nr: se,
+                kind: Kind::Cap,
+            }
+        }
+        Segment::Cone { s0_m, s1_m, .. } | Segment::Cylinder { s0_m, s1_m, .. } => {
+            let (r0, r1) = (seg.radius_at_m(s0_m), seg.radius_at_m(s1_m));
+            let theta = ((r1 - r0) / (s1_m - s0_m).max(1e-300)).atan();
+            let (nx, nr) = theta.sin_cos();
+            Station {
+                s,
+                r: seg.radius_at_m(s),
+                nx,
+                nr,
+                kind: Kind::Lateral,
+            }
+        }
+    };
+    let (u, c) = finite_or(phi, 0.0).sin_cos();
+    element_cp(&ctx, &st, u, c * c).0.v
+}
+
+/// Pressure coefficient on the base disk at radius `r_m` and meridian angle `phi` (same
+/// arguments as [`pressure_coefficient`]).
+#[allow(clippy::too_many_arguments)]
+pub fn base_pressure_coefficient(
+    body: &BodyShape,
+    s_cg_m: f64,
+    flow: &FlowCondition,
+    alpha_t: f64,
+    q_hat: f64,
+    r_m: f64,
+    phi: f64,
+    opts: &NewtonianOptions,
+) -> f64 {
+    if !valid_body(body) {
+        return 0.0;
+    }
+    let ctx = Ctx::new(body, s_cg_m, flow, alpha_t, q_hat, opts);
+    let st = Station {
+        s: body.length_m,
+        r: finite_or(r_m, 0.0).abs(),
+        nx: -1.0,
+        nr: 0.0,
+        kind: Kind::Base,
+    };
+    let (u, c) = finite_or(phi, 0.0).sin_cos();
+    element_cp(&ctx, &st, u, c * c).0.v
+}
+
+/// `C_A`, `C_N`, `C_m` (about `s_cg_m`) at total angle of attack `alpha_t` (rad, 0…π) and pitch
+/// rate `q_hat = q d/V`, from one surface integration. Zero for an invalid body.
+pub fn static_loads(
+    body: &BodyShape,
+    s_cg_m: f64,
+    flow: &FlowCondition,
+    alpha_t: f64,
+    q_hat: f64,
+    opts: &NewtonianOptions,
+) -> StaticLoads {
+    if !valid_body(body) {
+        return StaticLoads::default();
+    }
+    let (acc, _) = integrate(body, s_cg_m, flow, alpha_t, q_hat, opts);
+    StaticLoads {
+        ca: acc.ca.v,
+        cn: acc.cn.v,
+        cm: acc.cm.v,
+    }
+}
+
+/// All coefficients at `alpha_t` (rad) and zero rates, in one surface integration (static loads,
+/// α-derivatives, q-derivatives and the α̇ time-lag terms; see the module docs).
+pub fn coefficients(
+    body: &BodyShape,
+    s_cg_m: f64,
+    flow: &FlowCondition,
+    alpha_t: f64,
+    opts: &NewtonianOptions,
+) -> Coefficients {
+    if !valid_body(body) {
+        return Coefficients::default();
+    }
+    let (acc, ctx) = integrate(body, s_cg_m, flow, alpha_t, 0.0, opts);
+    let (cn, cm) = (acc.cn.v, acc.cm.v);
+    let x_cp_m = if cn.abs() > 1e-10 {
+        ctx.s_cg - cm * ctx.d / cn
+    } else if acc.cn.a.abs() > 1e-10 {
+        ctx.s_cg - acc.cm.a * ctx.d / acc.cn.a
+    } else {
+        ctx.s_cg
+    };
+    Coefficients {
+        ca: acc.ca.v,
+        cn,
+        cm,
+        cn_alpha: acc.cn.a,
+        cm_alpha: acc.cm.a,
+        cn_q: acc.cn.q,
+        cm_q: acc.cm.q,
+        cn_alphadot: acc.cn_ad,
+        cm_alphadot: acc.cm_ad,
+        x_cp_m,
+    }
+}
+
+/// `C_pmax` used by the options at this flow condition.
+pub fn stagnation_cp(flow: &FlowCondition, opts: &NewtonianOptions) -> f64 {
+    let body = BodyShape {
+        diameter_m: 1.0,
+        length_m: 1.0,
+        nose_radius_m: 0.0,
+        cone_half_angle_rad: 0.0,
+        segments: Vec::new(),
+    };
+    Ctx::new(&body, 0.0, flow, 0.0, 0.0, opts).cpmax
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gauss_legendre_integrates_polynomials_exactly() {
+        // Reference: an n-point Gauss–Legendre rule is exact for degree 2n − 1.
+        for n in [1usize, 2, 5, 12, 40] {
+            let (x, w) = gl(n);
+            let deg = 2 * n - 1;
+            let num: f64 = x
+                .iter()
+                .zip(w)
+                .map(|(x, w)| w * x.powi(deg as i32 - 1))
+                .sum();
+            let exact = if (deg - 1) % 2 == 0 {
+                2.0 / deg as f64
+            } else {
+                0.0
+            };
+            assert!((num - exact).abs() < 1e-13, "n {n}: {num} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn rayleigh_pitot_values() {
+        // Reference: validation-references §4: 1.8317 (M 10), 1.8385 (M 30), 1.8394 (M → ∞).
+        assert!((cpmax_rayleigh(10.0, 1.4) - 1.8317).abs() < 1e-4);
+        assert!((cpmax_rayleigh(30.0, 1.4) - 1.8385).abs() < 1e-4);
+        assert!((cpmax_rayleigh(1e6, 1.4) - 1.8394).abs() < 1e-4);
+        // Continuous at M = 1 (normal shock vanishes) and → 1 for M → 0 (incompressible).
+        assert!((cpmax_rayleigh(1.0 - 1e-9, 1.4) - cpmax_rayleigh(1.0 + 1e-9, 1.4)).abs() < 1e-6);
+        assert!((cpmax_rayleigh(1e-3, 1.4) - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn c_gamma_is_continuous() {
+        // 4.1.1.5 with the continuous switch: 1.625 below M sin δ ≈ 0.3986.
+        assert_eq!(c_gamma_f64(0.05), 1.625);
+        let x0 = cgamma_switch();
+        assert!((x0 - 0.39858).abs() < 1e-5, "{x0}");
+        assert!((c_gamma_f64(x0 * (1.0 + 1e-9)) - 1.625).abs() < 1e-7);
+        assert!((c_gamma_f64(0.4) - 1.621).abs() < 1e-3);
+        let v = c_gamma_f64(5.0);
+        let expect = 1.01 + 1.31 * 50f64.ln().powf(-7.0 / 3.0);
+        assert!((v - expect).abs() < 1e-14);
+    }
+
+    #[test]
+    fn dual_derivatives_match_finite_differences() {
+        let x = D {
+            a: 1.0,
+            ..D::c(0.7)
+        };
+        let f = |x: D| (x.sq() * 3.0 + 1.0).ln().powf(-7.0 / 3.0) / x.sqrt();
+        let h = 1e-6;
+        let fd = (f(D::c(0.7 + h)).v - f(D::c(0.7 - h)).v) / (2.0 * h);
+        assert!((f(x).a - fd).abs() < 1e-8);
+    }
+}
