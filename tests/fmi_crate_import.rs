@@ -3,8 +3,8 @@
 //! The FMU is taken from the environment variable `HYPERSPIN_FMU` (`./fmu-build test` always sets it).
 //! Without it every test prints a note and returns; with it set to a missing file every test fails.
 //!
-//! * `import_run_writes_csv`: the importer-comparison scenarios (default, and
-//!   `initial.angle_of_attack = 0.05 rad`), 0 to 2 s with communication step 0.01 s, all Real outputs
+//! * `import_run_writes_csv`: the importer-comparison scenarios (the thesis's §7.3 stable
+//!   configuration, and the same with `initial.angle_of_attack = 0.05 rad`), 0 to 2 s with communication step 0.01 s, all Real outputs
 //!   written to `target/validation/rust_fmi.csv` / `rust_fmi_aoa.csv` for `validation/test_importers.py`.
 //! * `fmu_state_rollback_is_exact`: `fmi2GetFMUstate` / `fmi2SetFMUstate` rewind bit-identically,
 //!   also for a state overwritten in place.
@@ -150,13 +150,20 @@ fn import_run_writes_csv() {
     let vrs: Vec<u32> = outputs.iter().map(|(_, vr)| *vr).collect();
     let out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/validation");
 
-    let scenarios: [(&str, Vec<(u32, f64)>); 2] = [
-        ("rust_fmi.csv", vec![]),
-        (
-            "rust_fmi_aoa.csv",
-            vec![(vr_of(&import, "initial.angle_of_attack"), 0.05)],
-        ),
+    // The thesis's §7.3 configuration (L/d 6.5, x_cg/L 0.6, r_n/r_b 0.2) spun at 10 000 rad/s, which
+    // HyperSpin's aerodynamics make dynamically stable: a well-conditioned flight, so that the
+    // importers' last-digit time arithmetic is not amplified as it is by a tumbling body. Must
+    // match STABLE in validation/test_importers.py.
+    let stable = vec![
+        (vr_of(&import, "vehicle.length_to_diameter"), 6.5),
+        (vr_of(&import, "vehicle.cg_to_length"), 0.6),
+        (vr_of(&import, "vehicle.nose_radius_ratio"), 0.2),
+        (vr_of(&import, "initial.roll_rate"), 10_000.0),
     ];
+    let mut stable_aoa = stable.clone();
+    stable_aoa.push((vr_of(&import, "initial.angle_of_attack"), 0.05));
+    let scenarios: [(&str, Vec<(u32, f64)>); 2] =
+        [("rust_fmi.csv", stable), ("rust_fmi_aoa.csv", stable_aoa)];
     for (file, params) in &scenarios {
         let mut inst = instantiate(&import, "hyperspin");
         initialize(&mut inst, params);

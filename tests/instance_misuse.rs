@@ -256,8 +256,15 @@ fn bad_step_sizes_and_stop_time_are_errors_that_leave_the_instance_usable() {
 #[test]
 fn divergence_is_an_error_state_never_ok_and_reset_recovers() {
     let mut i = new_instance();
-    // RK4 with a 1 s step on a statically unstable, fast-spinning vehicle at 10 km/s diverges.
-    i.set(VarType::Integer, &[vr("solver.method")], &[2.0]);
+    // RK4 with a 1 s step on a vehicle spinning at 17 000 rad/s diverges: its nutation rate
+    // I_x p / I_y ≈ 330 rad/s puts h·λ far outside RK4's stability region. In vacuum at 100 km,
+    // so the state blows up long before any ground impact.
+    i.set(
+        VarType::Integer,
+        &[vr("solver.method"), vr("aero.model")],
+        &[2.0, 0.0],
+    );
+    i.set(VarType::Real, &[vr("initial.altitude")], &[1.0e5]);
     i.set(VarType::Real, &[vr("solver.max_step")], &[1.0]);
     i.set(VarType::Real, &[vr("initial.pitch_rate")], &[50.0]);
     i.setup_experiment(None, 0.0, None);

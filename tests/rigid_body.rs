@@ -143,7 +143,11 @@ fn results_do_not_depend_on_the_communication_step() {
     // Issue #2: final state with communication steps of 1 ms and 0.1 s agrees to the solver
     // tolerance (rtol 1e-9: global error a modest multiple of it).
     let run = |h: f64| {
-        let mut sim = Simulator::new(Parameters::default(), 0.0).unwrap();
+        // The default case with linear-coefficient aerodynamics (gyroscopically stabilised, a
+        // well-conditioned flight; the baseline vehicle tumbles with the default aerodynamics).
+        let mut p = Parameters::default();
+        p.aero.model = 1;
+        let mut sim = Simulator::new(p, 0.0).unwrap();
         let n = (2.0 / h).round() as usize;
         for k in 1..=n {
             sim.step_to(k as f64 * h).unwrap();

@@ -48,9 +48,19 @@ def allowed_error(ref: np.ndarray) -> np.ndarray:
     return RTOL * np.maximum(np.abs(ref), peak)
 
 
+# The thesis's section 7.3 configuration spun at 10 000 rad/s, dynamically stable under HyperSpin's
+# aerodynamics: a well-conditioned flight (the baseline vehicle tumbles within 0.2 s, and a tumbling
+# body amplifies the importers' last-digit time differences chaotically). Must match `stable` in
+# tests/fmi_crate_import.rs.
+STABLE = {
+    "vehicle.length_to_diameter": 6.5,
+    "vehicle.cg_to_length": 0.6,
+    "vehicle.nose_radius_ratio": 0.2,
+    "initial.roll_rate": 10000.0,
+}
 SCENARIOS = {
-    "default": {},
-    "aoa": {"initial.angle_of_attack": 0.05},
+    "default": dict(STABLE),
+    "aoa": {**STABLE, "initial.angle_of_attack": 0.05},
 }
 RUST_CSV = {"default": "rust_fmi.csv", "aoa": "rust_fmi_aoa.csv"}
 
@@ -266,7 +276,7 @@ def test_fmpy_matches_conftest_slave(importer_results, extracted_fmu, model_desc
     """The fixture-level FMU2Slave driver reproduces fmpy.simulate_fmu (sanity check of conftest.run_slave)."""
     from conftest import run_slave
 
-    res = run_slave(extracted_fmu, model_description, stop_time=STOP_TIME, step=STEP)
+    res = run_slave(extracted_fmu, model_description, start_values=SCENARIOS["default"], stop_time=STOP_TIME, step=STEP)
     ref = _by_point(importer_results["default"]["fmpy"], "fmpy")
     for name in real_outputs:
         a = res.values[name][1:]

@@ -173,7 +173,7 @@ def test_non_finite_input_rejected(slave, real_outputs, value):
         pytest.param({"vehicle.cg_to_length": 1.5}, ["vehicle.cg_to_length"], 1.5, (), id="cg-behind-base"),
         pytest.param({"vehicle.diameter": -0.65}, ["vehicle.diameter"], -0.65, (), id="negative-diameter"),
         pytest.param({"aero.model": 7}, ["aero.model"], 7, (), id="unknown-aero-model"),
-        pytest.param({"aero.model": 2}, ["aero.model"], 2, (), id="unimplemented-aero-model"),
+        pytest.param({"aero.model": -1}, ["aero.model"], -1, (), id="negative-aero-model"),
         pytest.param({"environment.earth": 0}, ["environment.earth"], 0, (), id="unknown-earth"),
         pytest.param({"environment.atmosphere": 9}, ["environment.atmosphere"], 9, (), id="unknown-atmosphere"),
         pytest.param({"solver.method": 3}, ["solver.method"], 3, (), id="unknown-solver"),

@@ -27,10 +27,23 @@ R_EARTH = 6.371e6  # only to convert lat/lon differences to metres
 OUT = ["position.altitude", "position.latitude", "position.longitude", "velocity.north", "velocity.east",
        "velocity.down", "attitude.phi", "attitude.theta", "attitude.psi", "rates.p", "rates.q", "rates.r"]
 
+# The baseline thesis vehicle (the default case) tumbles within 0.2 s under HyperSpin's Embedded
+# Newtonian + Magnus aerodynamics (slow-mode growth ~36 1/s): an unstable flight amplifies any
+# difference, including the solver's local errors, exponentially, so "agreement to the solver
+# tolerance" is not defined for it. The cases here are well-conditioned flights.
 CASES = {
-    "default": {},
-    # initial angle of attack with the default spin (gyroscopically stabilised coning)
-    "alpha_default_spin": {"initial.angle_of_attack": 0.03},
+    # the default case flown with the linear-coefficient aerodynamics (gyroscopically stabilised)
+    "default_coefficients": {"aero.model": 1},
+    # the thesis's section 7.3 configuration at 10 000 rad/s, dynamically stable
+    "stable_7_3": {
+        "vehicle.length_to_diameter": 6.5,
+        "vehicle.cg_to_length": 0.6,
+        "vehicle.nose_radius_ratio": 0.2,
+        "initial.roll_rate": 10000.0,
+        "initial.angle_of_attack": 0.03,
+    },
+    # initial angle of attack with the default spin, linear-coefficient aerodynamics (coning)
+    "alpha_default_spin": {"initial.angle_of_attack": 0.03, "aero.model": 1},
     # initial angle of attack with a low spin of 30 rad/s (the vehicle tumbles: rates grow to
     # ~300 rad/s, a harder case for step independence)
     "alpha_and_spin": {"initial.angle_of_attack": 0.03, "initial.roll_rate": 30.0},

@@ -15,8 +15,15 @@ SWEEP = {
     "name": "test_sweep",
     "stop_time": 2.0,
     "output_interval": 0.01,
+    # The thesis's section 7.3 configuration, which HyperSpin finds dynamically stable above
+    # about 7400 rad/s (linear theory at launch) and unstable at 1000 rad/s.
+    "fixed": {
+        "vehicle.length_to_diameter": 6.5,
+        "vehicle.cg_to_length": 0.6,
+        "vehicle.nose_radius_ratio": 0.2,
+    },
     "grid": {
-        "initial.roll_rate": [1000.0, 17000.0],
+        "initial.roll_rate": [1000.0, 10000.0],
         "initial.angle_of_attack": [0.0, 0.0174533],
     },
 }
@@ -33,7 +40,7 @@ def test_grid_expansion_order_and_count():
     assert len(samples) == 4
     assert samples[0] == {"initial.roll_rate": 1000.0, "initial.angle_of_attack": 0.0}
     assert samples[1] == {"initial.roll_rate": 1000.0, "initial.angle_of_attack": 0.0174533}
-    assert samples[3] == {"initial.roll_rate": 17000.0, "initial.angle_of_attack": 0.0174533}
+    assert samples[3] == {"initial.roll_rate": 10000.0, "initial.angle_of_attack": 0.0174533}
     lin = study.expand_samples({"grid": {"x": {"linspace": [0.0, 1.0, 5]}}})
     assert [s["x"] for s in lin] == [0.0, 0.25, 0.5, 0.75, 1.0]
 
@@ -79,8 +86,9 @@ def test_process_pool_equals_sequential(fmu_path, tmp_path):
     # The sweep separates the configurations physically: slow spin tumbles, fast spin does not.
     by = {(r["params"]["initial.roll_rate"], r["params"]["initial.angle_of_attack"]): r["metrics"]
           for r in seq}
-    assert by[(17000.0, 0.0174533)]["max_alpha_total"] < 0.1
-    assert by[(17000.0, 0.0174533)]["max_alpha_total"] > 0.0174533 * 0.9
+    assert by[(10000.0, 0.0174533)]["max_alpha_total"] < 0.1
+    assert by[(10000.0, 0.0174533)]["max_alpha_total"] > 0.0174533 * 0.9
+    assert by[(1000.0, 0.0174533)]["tumbled"]
     assert all(0.0 < m["velocity_retained"] < 1.0 for m in by.values())
     assert all(m["outcome"] == "flight" for m in by.values())
     # CSV round trip is exact (floats are written with repr).
