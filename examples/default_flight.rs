@@ -8,7 +8,10 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(60.0);
-    let mut sim = Simulator::new(Parameters::default(), 0.0).expect("default parameters");
+    let mut params = Parameters::default();
+    params.point_mass = std::env::var("POINT_MASS").is_ok();
+    params.initial.angle_of_attack_rad = 0.0;
+    let mut sim = Simulator::new(params, 0.0).expect("default parameters");
     let mut t = 0.0;
     println!("t_s,alt_m,V_m_s,alpha_t_deg,q_conv_kW_cm2,q_rad_kW_cm2,mass_lost_kg,rn_ratio");
     loop {
@@ -25,6 +28,7 @@ fn main() {
             o.nose_radius_ratio
         );
         if t >= stop {
+            eprintln!("{:?}", sim.state().stats);
             break;
         }
         t += 5.0;

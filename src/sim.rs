@@ -142,6 +142,8 @@ pub struct Parameters {
     pub tumble_threshold_rad: f64,
     /// Heating and ablation (thesis Ch. 5).
     pub thermal: ThermalOptions,
+    /// Point-mass (3-DOF) mode, see [`RigidBody::point_mass`].
+    pub point_mass: bool,
 }
 
 impl Default for Parameters {
@@ -197,6 +199,7 @@ impl Default for Parameters {
             },
             tumble_threshold_rad: 90.0 * deg,
             thermal: ThermalOptions::default(),
+            point_mass: false,
         }
     }
 }
@@ -823,6 +826,7 @@ impl Simulator {
             ablating: params.thermal.ablation && params.vehicle.nose_radius_ratio > 0.0,
             cone_half_angle_rad: params.vehicle.cone_half_angle_rad,
             diameter_m: params.vehicle.diameter_m,
+            point_mass: params.point_mass,
         };
         let y0 = initial_state(&params, &earth, start_time_s);
         // A wall hotter than the post-shock gas is non-physical: checked at a hypersonic launch
@@ -988,7 +992,10 @@ impl Simulator {
                     ));
                     return Control::Stop;
                 }
-                if !tumbling && alpha_total(&body.kinematics(step.t1, step.y1)) > tumble {
+                if !tumbling
+                    && !body.point_mass
+                    && alpha_total(&body.kinematics(step.t1, step.y1)) > tumble
+                {
                     tumbling = true;
                 }
                 Control::Continue
@@ -1202,7 +1209,21 @@ fn compute_outputs(
     let c_bf = k.c_fb.transpose();
     let v_air_b = c_bf * k.v_air_f_m_s;
     let speed = v_air_b.norm();
-    let (alpha, beta, alpha_t) = if speed > 0.0 {
+    let euler = if body.point_mass {
+        // The body axis follows the air-relative velocity: Euler angles of that direction.
+        let v_air_ned = c_en.transpose() * k.c_ei * (k.q_if.transform_vector(&k.v_air_f_m_s));
+        let h = v_air_ned.x.hypot(v_air_ned.y);
+        [
+            euler[0],
+            (-v_air_ned.z).atan2(h),
+            v_air_ned.y.atan2(v_air_ned.x),
+        ]
+    } else {
+        euler
+    };
+    let (alpha, beta, alpha_t) = if body.point_mass {
+        (0.0, 0.0, 0.0)
+    } else if speed > 0.0 {
         (
             v_air_b.z.atan2(v_air_b.x),
             (v_air_b.y / speed).clamp(-1.0, 1.0).asin(),

@@ -6,8 +6,10 @@ use hyperspin::thermal::nose_radius_after_mass_loss_m;
 
 fn transit(ablation: bool) -> Simulator {
     let mut p = Parameters::default();
-    // The thesis's α = 0 transit: 10 km/s at sea level, 20° flight-path angle.
+    // The thesis's α = 0 transit: 10 km/s at sea level, 20° flight-path angle, flown as a point
+    // mass with the nose into the wind (the baseline vehicle is not spin-stabilisable).
     p.initial.angle_of_attack_rad = 0.0;
+    p.point_mass = true;
     p.thermal.ablation = ablation;
     let mut sim = Simulator::new(p, 0.0).unwrap();
     sim.step_to(40.0).unwrap();
@@ -69,14 +71,31 @@ fn integrated_nose_radius_matches_the_shape_preserving_recession_of_the_lost_mas
 }
 
 #[test]
-fn ablation_off_keeps_the_nose_and_the_mass() {
-    let on = transit(true).outputs();
-    let off = transit(false).outputs();
+fn ablation_changes_nose_mass_and_drag_consistently() {
+    // Issue #4 item 3: with ablation the run ends with a larger r_n, a smaller mass and a
+    // different C_A than without; the differences are consistent with each other.
+    let (o_on, o_off) = (transit(true).outputs(), transit(false).outputs());
     assert_eq!(
-        off.mass_lost_convective_kg + off.mass_lost_radiative_kg,
+        o_off.mass_lost_convective_kg + o_off.mass_lost_radiative_kg,
         0.0
     );
-    assert_eq!(off.nose_radius_ratio, 0.13);
-    assert!(on.nose_radius_ratio > off.nose_radius_ratio);
-    assert!(on.mass_kg < off.mass_kg);
+    assert_eq!(o_off.nose_radius_ratio, 0.13);
+    assert!(o_on.nose_radius_ratio > o_off.nose_radius_ratio);
+    assert!(o_on.mass_kg < o_off.mass_kg);
+    // The blunter nose has the larger zero-incidence axial force (modified-Newtonian closed form
+    // C_A0 = C_pmax[sin²θ_c + ½(r_n/R_b)² cos⁴θ_c] grows with r_n, validation-references §4; the
+    // cap is modified Newtonian in the embedded model too). Both runs end at nearly the same Mach
+    // number, so the C_A difference comes from the nose.
+    assert!(
+        (o_on.mach - o_off.mach).abs() / o_off.mach < 1e-2,
+        "{} {}",
+        o_on.mach,
+        o_off.mach
+    );
+    assert!(
+        o_on.coefficients.ca > o_off.coefficients.ca,
+        "{} vs {}",
+        o_on.coefficients.ca,
+        o_off.coefficients.ca
+    );
 }

@@ -103,6 +103,11 @@ pub struct RigidBody {
     pub cone_half_angle_rad: f64,
     /// Base diameter, m.
     pub diameter_m: f64,
+    /// Point-mass (3-DOF) mode: the body axis is held along the air-relative velocity (α_t = 0),
+    /// the rotational state is frozen, the aerodynamic force is the zero-incidence axial force
+    /// along −v̂ and moments are ignored. For trajectory and heating studies such as the thesis's
+    /// α = 0 transit (Ch. 7.1.3).
+    pub point_mass: bool,
 }
 
 /// Quantities derived from a state, shared by the right-hand side and the outputs.
@@ -188,9 +193,17 @@ impl RigidBody {
 
     /// The flow state seen by the aerodynamic model.
     pub fn aero_input(&self, k: &Kinematics, y: &StateVector) -> AeroInput {
+        let (velocity_air_m_s, angular_velocity_rad_s) = if self.point_mass {
+            (
+                Vector3::new(k.v_air_f_m_s.norm(), 0.0, 0.0),
+                Vector3::zeros(),
+            )
+        } else {
+            (k.v_air_f_m_s, y.fixed_rows::<3>(idx::OMEGA).into_owned())
+        };
         AeroInput {
-            velocity_air_m_s: k.v_air_f_m_s,
-            angular_velocity_rad_s: y.fixed_rows::<3>(idx::OMEGA).into_owned(),
+            velocity_air_m_s,
+            angular_velocity_rad_s,
             density_kg_m3: k.air.density_kg_m3,
             speed_of_sound_m_s: k.air.speed_of_sound_m_s,
             temperature_k: k.air.temperature_k,
@@ -263,11 +276,23 @@ impl OdeSystem<STATE_DIM> for RigidBody {
         let loads = self.aero_loads(&k, y);
         let fc = self.inputs.control_force_body_n;
         let mc = self.inputs.control_moment_body_nm;
-        let force_f = loads.force_n + k.c_fb * Vector3::new(fc[0], fc[1], fc[2]);
+        let control_f = k.c_fb * Vector3::new(fc[0], fc[1], fc[2]);
         let mut moment_f = loads.moment_nm + k.c_fb * Vector3::new(mc[0], mc[1], mc[2]);
 
         let r_i = y.fixed_rows::<3>(idx::POS).into_owned();
-        let mut accel_i = k.q_if.transform_vector(&force_f) / self.mass(y);
+        let mut accel_i = if self.point_mass {
+            // Zero-incidence axial force along −v̂ (loads.force_n.x = −q∞ S C_A(0)).
+            let v_air_i = k.q_if.transform_vector(&k.v_air_f_m_s);
+            let speed = v_air_i.norm();
+            let drag_i = if speed > 0.0 {
+                v_air_i * (loads.force_n.x / speed)
+            } else {
+                Vector3::zeros()
+            };
+            (drag_i + k.q_if.transform_vector(&control_f)) / self.mass(y)
+        } else {
+            k.q_if.transform_vector(&(loads.force_n + control_f)) / self.mass(y)
+        };
         if self.gravity {
             // J2 is symmetric about the polar axis, shared by I and E: evaluate in I directly.
             accel_i += self.earth.gravitation(&r_i);
@@ -278,9 +303,17 @@ impl OdeSystem<STATE_DIM> for RigidBody {
 
         let omega = y.fixed_rows::<3>(idx::OMEGA).into_owned();
         let inertia = self.inertia_kg_m2;
-        let big_omega = self.frame_rate(&omega);
+        let big_omega = if self.point_mass {
+            Vector3::zeros()
+        } else {
+            self.frame_rate(&omega)
+        };
         let h = inertia.component_mul(&omega);
-        let omega_dot = (moment_f - big_omega.cross(&h)).component_div(&inertia);
+        let omega_dot = if self.point_mass {
+            Vector3::zeros()
+        } else {
+            (moment_f - big_omega.cross(&h)).component_div(&inertia)
+        };
         // Quaternion kinematics on the raw (unnormalised) state: q̇ = ½ q ⊗ (0, Ω).
         let q = Quaternion::new(
             y[idx::QUAT],
@@ -299,7 +332,11 @@ impl OdeSystem<STATE_DIM> for RigidBody {
         dy[idx::QUAT + 2] = q_dot.j;
         dy[idx::QUAT + 3] = q_dot.k;
         dy.fixed_rows_mut::<3>(idx::OMEGA).copy_from(&omega_dot);
-        dy[idx::SPIN] = omega.x - big_omega.x;
+        dy[idx::SPIN] = if self.point_mass {
+            0.0
+        } else {
+            omega.x - big_omega.x
+        };
         if self.ablating {
             if let Some(h) = self.heating(&k, y) {
                 dy[idx::NOSE_RADIUS] = h.nose_radius_rate_m_s;

@@ -687,6 +687,12 @@ fn build() -> Vec<Variable> {
         |p, v| p.environment.earth = v as i32,
     );
     t.flag(
+        "dynamics.point_mass",
+        "True: point-mass (3-DOF) flight with the body axis held along the air-relative velocity (alpha_total = 0, rotational state frozen, zero-incidence axial force only, control moments ignored), e.g. for the thesis's alpha = 0 heating transit",
+        |p| b(p.point_mass),
+        |p, v| p.point_mass = v != 0.0,
+    );
+    t.flag(
         "environment.gravity",
         "Gravitation on (true) or off",
         |p| b(p.environment.gravity),
