@@ -17,9 +17,10 @@
 //! α̇ would make the equations implicit).
 //!
 //! # Table (`aero.evaluation = 1`)
-//! The pressure coefficients are tabulated at initialization on α_t ∈ [0, π] (1° steps to 20°,
-//! then 2.5°), Mach 2–36 (13 nodes; clamped outside, the embedded-flow fits hold for M ≥ 3) and,
-//! when the nose ablates, the nose radius from r_n0 to 1.5 r_n0 (clamped beyond). Interpolation is
+//! The pressure coefficients are tabulated at initialization on α_t ∈ [0, π] (0.5° steps to 10°,
+//! 1° to 40°, 2.5° to 150°, 1° to 180°), Mach 2–36 (13 nodes, interpolated linearly in 1/M²; clamped outside,
+//! the embedded-flow fits hold for M ≥ 3) and,
+//! when the nose ablates, the nose radius from r_n0 to 1.5 r_n0 (3 nodes; clamped beyond). Interpolation is
 //! a cubic spline in α_t (C¹; zero-slope or zero-curvature ends by each coefficient's parity) and
 //! linear in Mach and r_n. The Magnus model is a single integral along the body (≈ 1.5 µs) and is
 //! evaluated directly in both modes, so table and direct Magnus values are the same function.
@@ -142,22 +143,31 @@ fn unpack(v: &[f64; K], s_cg: f64, d: f64) -> Coefficients {
     }
 }
 
-/// The α_t nodes of the table: 1° to 20°, then 2.5° to 180°.
+/// The α_t nodes of the table: 0.5° steps to 10°, 1° to 40°, 2.5° to 150°, then 1° to 180°
+/// (the base-first attitudes, where the shadow boundary of the forebody passes 180° − θ_c).
 pub fn alpha_axis() -> Axis {
-    let mut nodes: Vec<f64> = (0..=20).map(|i| f64::from(i).to_radians()).collect();
-    let mut a = 22.5;
-    while a <= 180.0 + 1e-9 {
-        nodes.push(f64::to_radians(a));
-        a += 2.5;
-    }
-    Axis::new(nodes)
+    let mut nodes: Vec<f64> = (0..20).map(|i| f64::from(i) * 0.5).collect();
+    nodes.extend((10..40).map(f64::from));
+    nodes.extend((0..44).map(|i| 40.0 + 2.5 * f64::from(i)));
+    nodes.extend((150..=180).map(f64::from));
+    Axis::new(nodes.into_iter().map(f64::to_radians).collect())
 }
 
-/// The Mach nodes of the table.
+/// Mach nodes of the table.
+pub const MACH_NODES: [f64; 13] = [
+    2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 13.0, 16.0, 20.0, 25.0, 30.0, 36.0,
+];
+
+/// The table's Mach coordinate u = −1/M²: the hypersonic terms of the pressure model (C_pmax,
+/// the blast-wave and base pressures) are close to linear in 1/M², so linear interpolation in u
+/// is far more accurate than in M.
+pub fn mach_coordinate(mach: f64) -> f64 {
+    -1.0 / (mach * mach).max(1e-12)
+}
+
+/// The Mach axis in the table coordinate.
 pub fn mach_axis() -> Axis {
-    Axis::new(vec![
-        2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 13.0, 16.0, 20.0, 25.0, 30.0, 36.0,
-    ])
+    Axis::new(MACH_NODES.iter().map(|&m| mach_coordinate(m)).collect())
 }
 
 /// Everything that determines the table (for reuse across simulator rebuilds).
@@ -179,7 +189,7 @@ impl PressureTable {
     pub fn build(key: TableKey) -> Self {
         let g = &key.geometry;
         let r_axis = if g.max_nose_radius_m > g.nose_radius_m * (1.0 + 1e-12) {
-            Axis::linspace(g.nose_radius_m, g.max_nose_radius_m, 4)
+            Axis::linspace(g.nose_radius_m, g.max_nose_radius_m, 3)
         } else {
             Axis::new(vec![g.nose_radius_m])
         };
@@ -195,14 +205,21 @@ impl PressureTable {
                     .iter()
                     .find(|(rr, _, _)| *rr == r)
                     .expect("node radius");
-                pack(&coefficients(body, *s_cg, &FlowCondition::air(m), a, &opts))
+                let mach = 1.0 / (-m).sqrt();
+                pack(&coefficients(
+                    body,
+                    *s_cg,
+                    &FlowCondition::air(mach),
+                    a,
+                    &opts,
+                ))
             });
         Self { key, table }
     }
 
     /// Interpolated coefficients.
     pub fn eval(&self, alpha_t: f64, mach: f64, r_n: f64) -> Coefficients {
-        let (v, _) = self.table.eval(alpha_t, mach, r_n);
+        let (v, _) = self.table.eval(alpha_t, mach_coordinate(mach), r_n);
         let g = &self.key.geometry;
         let (_, s_cg) = g.body_at(r_n.clamp(g.nose_radius_m, g.max_nose_radius_m));
         unpack(&v, s_cg, g.diameter_m)
