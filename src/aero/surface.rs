@@ -62,6 +62,22 @@ pub struct SurfaceGeometry {
 }
 
 impl SurfaceGeometry {
+    /// Recession of the tip when the nose radius has grown from its initial value to `r_n`, m.
+    fn recession_m(&self, r_n: f64) -> f64 {
+        if r_n > self.nose_radius_m {
+            (crate::thermal::tip_recession_m(r_n, self.cone_half_angle_rad)
+                - crate::thermal::tip_recession_m(self.nose_radius_m, self.cone_half_angle_rad))
+            .max(0.0)
+        } else {
+            0.0
+        }
+    }
+
+    /// Centre of gravity, m behind the current tip, when the nose radius is `r_n`.
+    pub fn cg_at(&self, r_n: f64) -> f64 {
+        self.cg_from_nose_m - self.recession_m(r_n)
+    }
+
     /// Body and cg (from the current tip) when the nose radius is `r_n`.
     pub fn body_at(&self, r_n: f64) -> (BodyShape, f64) {
         let recess = crate::thermal::tip_recession_m(r_n, self.cone_half_angle_rad)
@@ -221,7 +237,7 @@ impl PressureTable {
     pub fn eval(&self, alpha_t: f64, mach: f64, r_n: f64) -> Coefficients {
         let (v, _) = self.table.eval(alpha_t, mach_coordinate(mach), r_n);
         let g = &self.key.geometry;
-        let (_, s_cg) = g.body_at(r_n.clamp(g.nose_radius_m, g.max_nose_radius_m));
+        let s_cg = g.cg_at(r_n.clamp(g.nose_radius_m, g.max_nose_radius_m));
         unpack(&v, s_cg, g.diameter_m)
     }
 }
@@ -314,7 +330,7 @@ impl SurfaceModel {
         let c = self.pressure_coefficients(alpha_t, mach, r_n);
         let p = input.angular_velocity_rad_s.x;
         let body = self.body_for(r_n);
-        let s_cg = self.geometry.body_at(r_n).1;
+        let s_cg = self.geometry.cg_at(r_n);
         let mg = magnus(
             &body,
             s_cg,
