@@ -1,5 +1,5 @@
-//! Fly the default case with the library and print a short trajectory summary every 5 s.
-//! `cargo run --release --example default_flight [stop_time_s]`
+//! Fly the default case (α₀ = 0) with the library and print a short trajectory summary every 5 s.
+//! `[POINT_MASS=1] cargo run --release --example default_flight [stop_time_s]`
 
 use hyperspin::sim::{Parameters, Simulator, StepOutcome};
 
@@ -8,8 +8,10 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(60.0);
-    let mut params = Parameters::default();
-    params.point_mass = std::env::var("POINT_MASS").is_ok();
+    let mut params = Parameters {
+        point_mass: std::env::var("POINT_MASS").is_ok(),
+        ..Parameters::default()
+    };
     params.initial.angle_of_attack_rad = 0.0;
     let mut sim = Simulator::new(params, 0.0).expect("default parameters");
     let mut t = 0.0;

@@ -632,7 +632,7 @@ impl Instance {
                         self.push_log(
                             Status::Warning,
                             Category::StatusWarning,
-                            format!("heating model at t = {t_end} s: {what}"),
+                            format!("heating model at t = {t_end:.6} s: {what}"),
                         );
                     }
                     self.validity_seen = validity;

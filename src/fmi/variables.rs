@@ -99,7 +99,7 @@ impl Variable {
         }
         let lo = self.min.map_or("-inf".to_string(), |v| format!("{v}"));
         let hi = self.max.map_or("inf".to_string(), |v| format!("{v}"));
-        let unit = if self.unit.is_empty() {
+        let unit = if self.unit.is_empty() || self.unit == "1" {
             String::new()
         } else {
             format!(" {}", self.unit)

@@ -473,7 +473,8 @@ pub fn evaluate(cond: &ThermalCondition, opts: &ThermalOptions) -> ThermalState 
     let (t_s, clamped) = post_shock_temperature_k(h0, p0);
     state.shock_temperature_k = t_s;
     state.validity.enthalpy_correlation_clamped = clamped;
-    state.validity.wall_above_shock_temperature = t_w >= t_s;
+    // Only a warning when radiation is modelled: it is what the flag switches off.
+    state.validity.wall_above_shock_temperature = opts.radiation && t_w >= t_s;
     state.q_radiative_blackbody_w_m2 =
         (blackbody_flux_w_m2(t_s) - blackbody_flux_w_m2(t_w)).max(0.0);
     state.goulard = goulard_number(t_s, rho, v);

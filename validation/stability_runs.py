@@ -1,0 +1,340 @@
+"""Shared pieces of the stability verdict (verdict.py) and the configuration studies
+(parametric.py): configurations, FMU option detection, the launch-state (t = 0) stability
+outputs of many configurations in a process pool, staged 6-DOF sweeps through study.run_study,
+and modal fits of the yaw history.
+
+The linear-theory quantities themselves are the FMU's stability.* outputs (their closed forms
+are checked in test_stability_outputs.py); nothing here re-implements them.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import csv
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Any, Dict, Iterable, List, Optional, Sequence
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import hs_tools as hs  # noqa: E402
+import study  # noqa: E402
+
+REPORT_DIR = hs.REPO_ROOT / "validation" / "report"
+
+# The thesis's "most stable" configuration (Ch. 7.3); everything else at the FMU defaults
+# (the thesis baseline: d 0.65 m, L/d 10, r_n/r_b 0.13, 10 deg cone, x_cg/L 0.7, 2000 kg,
+# homogeneous inertias, 10 km/s at sea level, FPA 20 deg, alpha_0 1 deg).
+THESIS_7_3 = {"vehicle.length_to_diameter": 6.5, "vehicle.cg_to_length": 0.6,
+              "vehicle.nose_radius_ratio": 0.2}
+CONFIGS = {"baseline": {}, "thesis 7.3": THESIS_7_3}
+
+# Documented model options that change the stability answer (thesis-errata, Magnus and App. B).
+OPTION_VARIABLES = ["aero.magnus.model", "aero.magnus.reference_temperature",
+                    "aero.magnus.wall_temperature", "aero.alphadot_reading", "aero.evaluation"]
+VARIANTS = {
+    "default": {},
+    "T_ref free stream (4.2.1.4)": {"aero.magnus.reference_temperature": 2},
+    "Magnus wall 300 K": {"aero.magnus.wall_temperature": 300.0},
+    "alpha-dot as printed (B.2c/d)": {"aero.alphadot_reading": 2},
+    "printed Magnus 4.2.1.7-8": {"aero.magnus.model": 2},
+}
+
+STABILITY = ["stability.gyroscopic", "stability.dynamic", "stability.dynamic_thesis",
+             "stability.margin", "stability.required_spin", "stability.required_spin_full",
+             "stability.fast_frequency", "stability.fast_damping", "stability.slow_frequency",
+             "stability.slow_damping", "stability.yaw_of_repose"]
+LAUNCH_OUTPUTS = STABILITY + [
+    "aero.ca", "aero.cn", "aero.cm", "aero.cn_alpha", "aero.cm_alpha", "aero.cm_q",
+    "aero.cm_alphadot", "aero.cm_damping", "aero.cy_p_alpha", "aero.cn_p_alpha", "aero.x_cp",
+    "vehicle.derived.mass", "vehicle.derived.cg_to_length", "vehicle.derived.inertia_x",
+    "vehicle.derived.inertia_y", "rates.p", "velocity.airspeed", "velocity.mach",
+    "atmosphere.density", "attitude.alpha_total"]
+SENTINEL = 1e12  # |margin| = 1e12: no spin can stabilise (or the verdict does not depend on spin)
+TUMBLE_DEG = 90.0
+
+
+def fmu_path() -> Path:
+    p = hs.default_fmu_path()
+    if not p.is_absolute():
+        p = (hs.REPO_ROOT / p).resolve()
+    if not p.exists():
+        raise SystemExit(f"FMU not found: {p} (run ./fmu-build build)")
+    return p
+
+
+def missing_options(fmu) -> List[str]:
+    """The documented option variables this FMU build does not expose."""
+    variables = hs.model_variables(fmu)
+    return [v for v in OPTION_VARIABLES if v not in variables]
+
+
+def variant_available(fmu, variant: Dict[str, Any]) -> bool:
+    variables = hs.model_variables(fmu)
+    return all(k in variables for k in variant)
+
+
+def fast_evaluation(fmu) -> Dict[str, Any]:
+    """Start values for launch-state evaluations: direct surface integration (aero.evaluation = 2)
+    when the FMU exposes it -- same Newtonian model, no coefficient table to build, so a t = 0
+    evaluation costs ~25 ms instead of ~0.5 s; the table (the default) otherwise."""
+    return {"aero.evaluation": 2} if "aero.evaluation" in hs.model_variables(fmu) else {}
+
+
+def fmu_identity(fmu) -> str:
+    import fmpy
+    md = fmpy.read_model_description(str(fmu), validate=False)
+    return f"{Path(fmu)} (GUID {md.guid})"
+
+
+# ---------------------------------------------------------------------------
+# launch states
+# ---------------------------------------------------------------------------
+
+def _launch_task(task) -> Dict[str, Any]:
+    fmu, sv = task
+    try:
+        res = hs.simulate(fmu, sv, LAUNCH_OUTPUTS, stop_time=1e-3, output_interval=1e-3)
+        row = res[0]
+        return {n: float(row[n]) for n in LAUNCH_OUTPUTS} | {"error": ""}
+    except Exception as exc:  # noqa: BLE001 - reported per sample
+        return {n: math.nan for n in LAUNCH_OUTPUTS} | {"error": f"{type(exc).__name__}: {exc}"}
+
+
+def launch_states(fmu, start_values: Sequence[Dict[str, Any]], workers: int = 2,
+                  label: str = "launch states") -> List[Dict[str, Any]]:
+    """stability.* and the coefficient outputs at t = 0 for each set of start values (in order)."""
+    tasks = [(str(fmu), dict(sv)) for sv in start_values]
+    bar = study.Progress(len(tasks), label=label)
+    out: List[Dict[str, Any]] = []
+    try:
+        if workers <= 1:
+            for t in tasks:
+                out.append(_launch_task(t))
+                bar.update()
+        else:
+            with cf.ProcessPoolExecutor(max_workers=workers) as ex:
+                for r in ex.map(_launch_task, tasks, chunksize=max(1, len(tasks) // (8 * workers))):
+                    out.append(r)
+                    bar.update()
+    finally:
+        bar.close()
+    return out
+
+
+def stable_spin_ranges(spins: Sequence[float], margins: Sequence[float]) -> List[tuple]:
+    """Contiguous spin intervals of the scan where margin > 0, as (first, last) scanned spins."""
+    ranges, start, prev = [], None, None
+    for p, m in zip(spins, margins):
+        if np.isfinite(m) and m > 0:
+            start = p if start is None else start
+            prev = p
+        elif start is not None:
+            ranges.append((start, prev))
+            start = None
+    if start is not None:
+        ranges.append((start, prev))
+    return ranges
+
+
+def fmt_ranges(ranges, unit=" rad/s") -> str:
+    if not ranges:
+        return "none"
+    return ", ".join(f"{a:,.0f}–{b:,.0f}{unit}" if a != b else f"{a:,.0f}{unit}" for a, b in ranges)
+
+
+# ---------------------------------------------------------------------------
+# staged 6-DOF sweeps
+# ---------------------------------------------------------------------------
+
+def staged_sweep(fmu, name: str, fixed: Dict[str, Any], samples: List[Dict[str, Any]],
+                 stages=((0.5, 0.005), (2.0, 0.01), (10.0, 0.01)), workers: int = 2
+                 ) -> List[Dict[str, Any]]:
+    """Run every sample through study.run_study, stage by stage: a sample goes on to the next
+    (longer) stage only while it has neither tumbled (alpha_total > 90 deg) nor hit the ground
+    nor failed. A tumbling spinning body is expensive to integrate and its maximum angle of attack
+    is already decided, so this keeps sweeps cheap without changing any result.
+
+    Returns one record per sample (in order): params, metrics of the last stage it ran,
+    ``stage_stop`` (that stage's stop time) and ``bounded`` (ran the last stage to its end
+    without tumbling).
+    """
+    final: Dict[int, Dict[str, Any]] = {}
+    todo = list(range(len(samples)))
+    for k, (stop, interval) in enumerate(stages):
+        if not todo:
+            break
+        spec = {"name": f"{name} [{stop:g} s]", "stop_time": stop, "output_interval": interval,
+                "fixed": fixed}
+        keys = {key for i in todo for key in samples[i]}
+        if len(keys) == 1 and all(len(samples[i]) == 1 for i in todo):
+            # one swept variable (e.g. the spin): a plain study grid
+            (key,) = keys
+            spec["grid"] = {key: [samples[i][key] for i in todo]}
+            results = study.run_study(spec, fmu=fmu, workers=workers)
+        else:
+            results = run_listed(fmu, spec, [samples[i] for i in todo], workers)
+        nxt = []
+        for i, r in zip(todo, results):
+            m = r["metrics"]
+            rec = {"params": samples[i], "metrics": m, "stage_stop": stop,
+                   "wall_time_s": r["wall_time_s"]}
+            ended = bool(m.get("error")) or bool(m.get("impact")) or bool(m.get("tumbled")) \
+                or not (m.get("final_time", 0.0) >= stop - 1e-9)
+            rec["bounded"] = (not ended) and k == len(stages) - 1
+            final[i] = rec
+            if not ended:
+                nxt.append(i)
+        todo = nxt
+    return [final[i] for i in range(len(samples))]
+
+
+def run_listed(fmu, spec, listed: List[Dict[str, Any]], workers: int = 2):
+    """Like study.run_study, over an explicit list of parameter sets (which a study grid, being a
+    full factorial, cannot express): the same per-sample function study.run_sample, pooled here."""
+    fmu = Path(fmu)
+    variables = hs.model_variables(fmu)
+    fixed = dict(spec.get("fixed", {}) or {})
+    for params in [fixed] + listed:
+        for k in params:
+            if k not in variables:
+                raise KeyError(f"unknown FMU variable {k!r}")
+    tasks = [{"index": i, "fmu": str(fmu), "params": p, "start_values": dict(fixed, **p),
+              "stop_time": float(spec["stop_time"]), "output_interval": float(spec["output_interval"])}
+             for i, p in enumerate(listed)]
+    bar = study.Progress(len(tasks), label=spec.get("name", "samples"))
+    results = []
+    try:
+        if workers <= 1:
+            for task in tasks:
+                results.append(study.run_sample(task))
+                bar.update()
+        else:
+            with cf.ProcessPoolExecutor(max_workers=workers) as ex:
+                for fut in cf.as_completed([ex.submit(study.run_sample, t) for t in tasks]):
+                    results.append(fut.result())
+                    bar.update()
+    finally:
+        bar.close()
+    return sorted(results, key=lambda r: r["index"])
+
+
+def max_alpha_deg(rec) -> float:
+    return math.degrees(rec["metrics"].get("max_alpha_total", math.nan))
+
+
+def outcome_text(rec) -> str:
+    m = rec["metrics"]
+    if m.get("error"):
+        return "error"
+    if m.get("tumbled"):
+        return f"tumbled (by {rec['stage_stop']:g} s)"
+    if m.get("impact"):
+        return f"ground impact at {m['final_time']:.2f} s"
+    if rec["bounded"]:
+        return f"bounded over {rec['stage_stop']:g} s"
+    return f"stopped at {m.get('final_time', math.nan):.2f} s"
+
+
+# ---------------------------------------------------------------------------
+# yaw histories and modal fits
+# ---------------------------------------------------------------------------
+
+YAW_OUTPUTS = ["attitude.theta", "attitude.psi", "velocity.flight_path_angle", "velocity.heading",
+               "attitude.alpha_total"]
+
+
+def complex_yaw(res) -> np.ndarray:
+    """Yaw of the body axis relative to the velocity in a non-rolling frame (hs_tools)."""
+    return hs.complex_yaw(res["attitude.theta"], res["attitude.psi"],
+                          res["velocity.flight_path_angle"], res["velocity.heading"])
+
+
+def fit_window(t, xi, t_max: float, growth_limit: float = 3.0, min_samples: int = 60) -> int:
+    """Number of leading samples to fit: up to t_max, and only while |xi| stays below
+    growth_limit x its largest value over the first 2 ms (the linear range: the coefficients are
+    linearised about 1 deg, and a growing mode soon leaves it)."""
+    n = int(np.searchsorted(t, t_max + 1e-12))
+    ref = np.max(np.abs(xi[: max(3, int(np.searchsorted(t, 2e-3)))]))
+    over = np.flatnonzero(np.abs(xi[:n]) > growth_limit * ref)
+    if over.size:
+        n = int(over[0])
+    return max(min(n, len(t)), min(min_samples, len(t)))
+
+
+def fit_modes(t, xi, n: int):
+    modes = hs.fit_exponentials(t[:n], xi[:n], 2)
+    return modes, hs.fit_residual(t[:n], xi[:n], modes)
+
+
+def predicted_history(t, xi, s_fast: complex, s_slow: complex) -> np.ndarray:
+    """Linear-theory yaw with the predicted exponents and the simulated initial conditions
+    xi(0), xi'(0) (second-order one-sided difference)."""
+    h = t[1] - t[0]
+    x0 = xi[0]
+    dx0 = (-3.0 * xi[0] + 4.0 * xi[1] - xi[2]) / (2.0 * h)
+    a = np.array([[1.0, 1.0], [s_fast, s_slow]], dtype=complex)
+    kf, ks = np.linalg.solve(a, np.array([x0, dx0], dtype=complex))
+    return kf * np.exp(s_fast * (t - t[0])) + ks * np.exp(s_slow * (t - t[0]))
+
+
+def match_modes(fitted, predicted: Dict[str, complex]) -> Dict[str, complex]:
+    """Assign fitted exponents to the predicted ones by nearest distance."""
+    remaining = [s for s, _ in fitted]
+    out = {}
+    for name, s_th in sorted(predicted.items(), key=lambda kv: -abs(kv[1])):
+        j = min(range(len(remaining)), key=lambda k: abs(remaining[k] - s_th))
+        out[name] = remaining.pop(j)
+    return out
+
+
+# ---------------------------------------------------------------------------
+# output helpers
+# ---------------------------------------------------------------------------
+
+def write_csv(path: Path, header: Sequence[str], rows: Iterable[Sequence[Any]]) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for row in rows:
+            w.writerow([repr(x) if isinstance(x, float) else x for x in row])
+    return path
+
+
+def md_table(header: Sequence[str], rows: Iterable[Sequence[Any]]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for r in rows:
+        lines.append("| " + " | ".join(str(x) for x in r) + " |")
+    return "\n".join(lines)
+
+
+def g(x, digits=4) -> str:
+    """Compact number formatting for the report (sentinels spelled out)."""
+    if x is None or (isinstance(x, float) and not np.isfinite(x)):
+        return "n/a"
+    if abs(x) >= SENTINEL * 0.999:
+        return "−∞ (no spin)" if x < 0 else "+∞"
+    if x != 0 and (abs(x) >= 1e5 or abs(x) < 1e-3):
+        return f"{x:.{digits - 1}e}"
+    return f"{x:.{digits}g}"
+
+
+class Timer:
+    def __init__(self):
+        self.t0 = time.perf_counter()
+        self.marks: List[tuple] = []
+        self._last = self.t0
+
+    def mark(self, label: str) -> float:
+        now = time.perf_counter()
+        self.marks.append((label, now - self._last))
+        self._last = now
+        return now - self.t0
+
+    def total(self) -> float:
+        return time.perf_counter() - self.t0
