@@ -343,7 +343,7 @@ def write_claims(a: Aero, out: Path):
         ("7.2.3 / Fig. 34", "L/d 9: > 3 x Magnus force, > 10 x Magnus moment of L/d 6"),
         ("7.2.4 / Fig. 38", "Magnus coefficients decrease with increasing x_cg/L"),
     ]:
-        row(sec, claim, "see thesis", "Magnus: pending", "Magnus: pending")
+        row(sec, claim, "see thesis", "see ../magnus/claims.md", "quantified in the Magnus table (validation/report/magnus/claims.md)")
 
     text = [
         "# Thesis claims on pressure, static and damping coefficients vs HyperSpin",
