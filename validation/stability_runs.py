@@ -53,9 +53,14 @@ LAUNCH_OUTPUTS = STABILITY + [
     "aero.cm_alphadot", "aero.cm_damping", "aero.cy_p_alpha", "aero.cn_p_alpha", "aero.x_cp",
     "vehicle.derived.mass", "vehicle.derived.cg_to_length", "vehicle.derived.inertia_x",
     "vehicle.derived.inertia_y", "rates.p", "velocity.airspeed", "velocity.mach",
-    "atmosphere.density", "attitude.alpha_total"]
+    "atmosphere.density", "attitude.alpha_total", "vehicle.diameter"]
 SENTINEL = 1e12  # |margin| = 1e12: no spin can stabilise (or the verdict does not depend on spin)
-TUMBLE_DEG = 90.0
+# A 6-DOF run counts as departed once alpha_total exceeds this (far outside the linear range and
+# any usable flight); staged sweeps stop such a run there. Set through analysis.tumble_threshold,
+# which only latches status.tumbling and does not change the dynamics.
+DEPARTURE_DEG = 30.0
+# stages of a staged 6-DOF sweep: (stop time s, output interval s)
+STAGES = ((0.5, 0.005), (1.5, 0.01), (4.0, 0.01), (10.0, 0.01))
 
 
 def fmu_path() -> Path:
@@ -152,12 +157,14 @@ def fmt_ranges(ranges, unit=" rad/s") -> str:
 # ---------------------------------------------------------------------------
 
 def staged_sweep(fmu, name: str, fixed: Dict[str, Any], samples: List[Dict[str, Any]],
-                 stages=((0.5, 0.005), (2.0, 0.01), (10.0, 0.01)), workers: int = 2
+                 stages=STAGES, workers: int = 2
                  ) -> List[Dict[str, Any]]:
     """Run every sample through study.run_study, stage by stage: a sample goes on to the next
-    (longer) stage only while it has neither tumbled (alpha_total > 90 deg) nor hit the ground
-    nor failed. A tumbling spinning body is expensive to integrate and its maximum angle of attack
-    is already decided, so this keeps sweeps cheap without changing any result.
+    (longer) stage only while it has neither departed (alpha_total > DEPARTURE_DEG, latched in
+    status.tumbling through analysis.tumble_threshold) nor hit the ground nor failed. A spinning
+    body at large incidence is expensive to integrate and its fate is already decided, so this
+    keeps sweeps cheap; the maximum alpha_total of a departed run is the maximum up to the end of
+    the stage in which it departed.
 
     Returns one record per sample (in order): params, metrics of the last stage it ran,
     ``stage_stop`` (that stage's stop time) and ``bounded`` (ran the last stage to its end
@@ -165,6 +172,7 @@ def staged_sweep(fmu, name: str, fixed: Dict[str, Any], samples: List[Dict[str, 
     """
     final: Dict[int, Dict[str, Any]] = {}
     todo = list(range(len(samples)))
+    fixed = dict(fixed, **{"analysis.tumble_threshold": math.radians(DEPARTURE_DEG)})
     for k, (stop, interval) in enumerate(stages):
         if not todo:
             break
@@ -232,7 +240,7 @@ def outcome_text(rec) -> str:
     if m.get("error"):
         return "error"
     if m.get("tumbled"):
-        return f"tumbled (by {rec['stage_stop']:g} s)"
+        return f"departed (α > {DEPARTURE_DEG:g}°) by {rec['stage_stop']:g} s"
     if m.get("impact"):
         return f"ground impact at {m['final_time']:.2f} s"
     if rec["bounded"]:
@@ -296,13 +304,21 @@ def match_modes(fitted, predicted: Dict[str, complex]) -> Dict[str, complex]:
 # output helpers
 # ---------------------------------------------------------------------------
 
+def crossing(xs: Sequence[float], ys: Sequence[float], level: float) -> float:
+    """First x where y crosses level (linear interpolation), NaN if it never does."""
+    for (x0, y0), (x1, y1) in zip(zip(xs, ys), zip(xs[1:], ys[1:])):
+        if np.isfinite(y0) and np.isfinite(y1) and (y0 - level) * (y1 - level) <= 0 and y0 != y1:
+            return float(x0 + (level - y0) * (x1 - x0) / (y1 - y0))
+    return math.nan
+
+
 def write_csv(path: Path, header: Sequence[str], rows: Iterable[Sequence[Any]]) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(header)
         for row in rows:
-            w.writerow([repr(x) if isinstance(x, float) else x for x in row])
+            w.writerow([format(float(x), ".10g") if isinstance(x, (float, np.floating)) else x for x in row])
     return path
 
 
