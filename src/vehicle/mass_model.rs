@@ -237,20 +237,8 @@ pub fn layered_mass_properties(
     m: &LayeredMass,
 ) -> Result<LayeredMassProperties, MassModelError> {
     check_inputs(body, m)?;
-    const X: [f64; 5] = [
-        -0.906_179_845_938_664,
-        -0.538_469_310_105_683,
-        0.0,
-        0.538_469_310_105_683,
-        0.906_179_845_938_664,
-    ];
-    const W: [f64; 5] = [
-        0.236_926_885_056_189,
-        0.478_628_670_499_366,
-        0.568_888_888_888_889,
-        0.478_628_670_499_366,
-        0.236_926_885_056_189,
-    ];
+    const X: [f64; 5] = super::GAUSS_LEGENDRE_5_NODES;
+    const W: [f64; 5] = super::GAUSS_LEGENDRE_5_WEIGHTS;
     let t = m.shell_thickness_m;
     let (c0, c1) = (m.core_start_m, m.core_start_m + m.core_length_m);
     let densities = [

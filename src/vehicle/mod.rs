@@ -68,6 +68,23 @@ impl Segment {
     }
 }
 
+/// Gauss–Legendre 5-point nodes on [−1, 1] (exact for polynomials of degree ≤ 9).
+pub(crate) const GAUSS_LEGENDRE_5_NODES: [f64; 5] = [
+    -0.906_179_845_938_664,
+    -0.538_469_310_105_683,
+    0.0,
+    0.538_469_310_105_683,
+    0.906_179_845_938_664,
+];
+/// Weights of [`GAUSS_LEGENDRE_5_NODES`].
+pub(crate) const GAUSS_LEGENDRE_5_WEIGHTS: [f64; 5] = [
+    0.236_926_885_056_189,
+    0.478_628_670_499_366,
+    0.568_888_888_888_889,
+    0.478_628_670_499_366,
+    0.236_926_885_056_189,
+];
+
 /// Errors in the body description. Each names the parameter, the value and the allowed range.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum GeometryError {
@@ -166,21 +183,8 @@ impl BodyShape {
     /// centroid. Integrated with composite Gauss–Legendre quadrature over thin discs (exact for
     /// the cone and cylinder, converged to ~1e-12 on the cap).
     pub fn homogeneous_mass_properties(&self, mass_kg: f64) -> MassProperties {
-        // Gauss–Legendre 5-point nodes/weights on [-1, 1].
-        const X: [f64; 5] = [
-            -0.906_179_845_938_664,
-            -0.538_469_310_105_683,
-            0.0,
-            0.538_469_310_105_683,
-            0.906_179_845_938_664,
-        ];
-        const W: [f64; 5] = [
-            0.236_926_885_056_189,
-            0.478_628_670_499_366,
-            0.568_888_888_888_889,
-            0.478_628_670_499_366,
-            0.236_926_885_056_189,
-        ];
+        const X: [f64; 5] = GAUSS_LEGENDRE_5_NODES;
+        const W: [f64; 5] = GAUSS_LEGENDRE_5_WEIGHTS;
         let (mut vol, mut first, mut second, mut ix_per_rho) = (0.0, 0.0, 0.0, 0.0);
         for seg in &self.segments {
             let (a, b) = seg.span_m();
