@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{cc43e25a-6e78-af38-6705-2ee9cf578575}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{f0c0c58f-978e-3a45-00eb-0a212f3a00ad}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="hyperspin-md" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HyperSpin" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -261,410 +261,428 @@
       <Integer min="0" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="aero.coeff.cd0" valueReference="38" description="Zero-yaw drag coefficient C_D0 (reference area pi d^2/4)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="-10000.0" max="10000.0" start="0.17"/>
+    <ScalarVariable name="aero.evaluation" valueReference="3" description="How the surface-pressure coefficients are evaluated (aero.model 2, 3)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="aero.coeff.cd_alpha2" valueReference="39" description="Yaw-drag coefficient C_D,delta2 (C_D = C_D0 + C_D,delta2 sin^2 alpha_t)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="aero.alphadot_reading" valueReference="4" description="Reading of the alpha-dot (convective time-lag) terms of App. B.2c/d" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="aero.coeff.cl_alpha" valueReference="40" description="Lift-force slope C_L,alpha per rad" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="-10000.0" max="10000.0" start="1.6"/>
+    <ScalarVariable name="aero.magnus.model" valueReference="5" description="Magnus force and moment model (thesis 4.2.1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="aero.coeff.cm_alpha" valueReference="41" description="Overturning-moment slope C_M,alpha per rad about the cg (positive: statically unstable); reference length d" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="-10000.0" max="10000.0" start="9.5"/>
+    <ScalarVariable name="aero.magnus.reference_temperature" valueReference="6" description="Mach number in Eckert's reference temperature 4.2.1.4" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="aero.coeff.cm_damping" valueReference="42" description="Pitch-damping sum C_Mq + C_M,alphadot (rates normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="-10000.0" max="10000.0" start="-45.0"/>
+    <ScalarVariable name="aero.magnus.wall_temperature" valueReference="38" description="Side-wall temperature T_w in 4.2.1.4 (default 4000 K: the ablating wall)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="1.0" max="20000.0" start="4000.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="aero.coeff.cn_p_alpha" valueReference="43" description="Magnus-force coefficient C_Np,alpha (spin normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="aero.ablation_side_force_ratio" valueReference="39" description="Ablation side force as a fraction of the normal force, opposite to the Magnus force, at the forebody planform centroid (thesis 3.2.2.3; default 0, 'may be neglected')" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="aero.coeff.cm_p_alpha" valueReference="44" description="Magnus-moment coefficient C_Mp,alpha (spin normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="aero.coeff.cd0" valueReference="40" description="Zero-yaw drag coefficient C_D0 (reference area pi d^2/4)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="0.17"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="aero.coeff.cl_p" valueReference="45" description="Roll-damping coefficient C_lp (spin normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="aero.coeff.cd_alpha2" valueReference="41" description="Yaw-drag coefficient C_D,delta2 (C_D = C_D0 + C_D,delta2 sin^2 alpha_t)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="solver.method" valueReference="3" description="Integration method" causality="parameter" variability="tunable" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+    <ScalarVariable name="aero.coeff.cl_alpha" valueReference="42" description="Lift-force slope C_L,alpha per rad" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="1.6"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="solver.relative_tolerance" valueReference="46" description="Relative tolerance of the adaptive solver (absolute scales: 1 m, 1 m/s, 1 rad/s, 1 rad times this)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="1E-14" max="0.01" start="1E-9"/>
+    <ScalarVariable name="aero.coeff.cm_alpha" valueReference="43" description="Overturning-moment slope C_M,alpha per rad about the cg (positive: statically unstable); reference length d" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="9.5"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="solver.max_step" valueReference="47" description="Maximum step of the adaptive solver; the fixed step of RK4" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="1E-9" max="1000.0" start="0.01"/>
+    <ScalarVariable name="aero.coeff.cm_damping" valueReference="44" description="Pitch-damping sum C_Mq + C_M,alphadot (rates normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="-45.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="analysis.tumble_threshold" valueReference="48" description="status.tumbling latches true once the total angle of attack exceeds this (default 90 deg: the vehicle is flying sideways or backwards)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="1E-6" max="3.141592653589793" start="1.5707963267948966"/>
+    <ScalarVariable name="aero.coeff.cn_p_alpha" valueReference="45" description="Magnus-force coefficient C_Np,alpha (spin normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
+    <ScalarVariable name="aero.coeff.cm_p_alpha" valueReference="46" description="Magnus-moment coefficient C_Mp,alpha (spin normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="aero.coeff.cl_p" valueReference="47" description="Roll-damping coefficient C_lp (spin normalised by d/V)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="solver.method" valueReference="7" description="Integration method" causality="parameter" variability="tunable" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="solver.relative_tolerance" valueReference="48" description="Relative tolerance of the adaptive solver (absolute scales: 1 m, 1 m/s, 1 rad/s, 1 rad times this)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="1E-14" max="0.01" start="1E-9"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="solver.max_step" valueReference="49" description="Maximum step of the adaptive solver; the fixed step of RK4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="1E-9" max="1000.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="analysis.tumble_threshold" valueReference="50" description="status.tumbling latches true once the total angle of attack exceeds this (default 90 deg: the vehicle is flying sideways or backwards)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="1E-6" max="3.141592653589793" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- index 65 -->
     <ScalarVariable name="thermal.ablation" valueReference="5" description="True: the graphite nose ablates (blowing, mass loss at the tip, shape-preserving recession: r_n grows); false: a non-ablating hot wall" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 66 -->
     <ScalarVariable name="thermal.radiation" valueReference="6" description="True: shock-layer radiation (thesis 5.2.1-5.2.3) heats and ablates the nose" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="thermal.wall_temperature" valueReference="49" description="Wall (ablation) temperature T_w in the hot-wall Tauber form (5.1.1) and in 5.2.1; thesis: about 4000 K. Must be below the post-shock temperature at a hypersonic launch" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 67 -->
+    <ScalarVariable name="thermal.wall_temperature" valueReference="51" description="Wall (ablation) temperature T_w in the hot-wall Tauber form (5.1.1) and in 5.2.1; thesis: about 4000 K. Must be below the post-shock temperature at a hypersonic launch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" min="1.0" max="20000.0" start="4000.0"/>
     </ScalarVariable>
-    <!-- index 62 -->
-    <ScalarVariable name="thermal.heat_of_ablation" valueReference="50" description="Heat of ablation of the nose material; default graphite sublimation to C(g), 59.7 MJ/kg (effective values for C3-dominated vapour 20-60 MJ/kg)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 68 -->
+    <ScalarVariable name="thermal.heat_of_ablation" valueReference="52" description="Heat of ablation of the nose material; default graphite sublimation to C(g), 59.7 MJ/kg (effective values for C3-dominated vapour 20-60 MJ/kg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="J/kg" min="1.0" max="1000000000.0" start="59700000.0"/>
     </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="thermal.nose_density" valueReference="51" description="Density of the nose material (bulk graphite 1800 kg/m3)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 69 -->
+    <ScalarVariable name="thermal.nose_density" valueReference="53" description="Density of the nose material (bulk graphite 1800 kg/m3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="1.0" max="30000.0" start="1800.0"/>
     </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="thermal.emissivity" valueReference="52" description="Grey-wall emissivity (= absorptivity) of the nose in 5.2.1 (graphite 0.85-0.9)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 70 -->
+    <ScalarVariable name="thermal.emissivity" valueReference="54" description="Grey-wall emissivity (= absorptivity) of the nose in 5.2.1 (graphite 0.85-0.9)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.85"/>
     </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="thermal.chemistry_enthalpy_ratio" valueReference="53" description="Chemistry term Delta H_c / H_e of the Putz-Bartlett blowing correction (5.1.6); 0: no correction (the thesis gives no value)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 71 -->
+    <ScalarVariable name="thermal.chemistry_enthalpy_ratio" valueReference="55" description="Chemistry term Delta H_c / H_e of the Putz-Bartlett blowing correction (5.1.6); 0: no correction (the thesis gives no value)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="thermal.opacity_reference" valueReference="54" description="Reference absorption coefficient alpha_r of the Park-Bowen opacity correlation (5.2.2) at sea-level ambient conditions; thesis 0.16 1/cm" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 72 -->
+    <ScalarVariable name="thermal.opacity_reference" valueReference="56" description="Reference absorption coefficient alpha_r of the Park-Bowen opacity correlation (5.2.2) at sea-level ambient conditions; thesis 0.16 1/cm" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m" min="0.0" max="1000000.0" start="16.0"/>
     </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="wind.north" valueReference="55" description="Wind velocity relative to the Earth, north component (NED)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="wind.east" valueReference="56" description="Wind velocity relative to the Earth, east component (NED)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="wind.down" valueReference="57" description="Wind velocity relative to the Earth, down component (NED)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="control.force_x" valueReference="58" description="External control force, body x axis (through the cg)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="control.force_y" valueReference="59" description="External control force, body y axis (through the cg)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="control.force_z" valueReference="60" description="External control force, body z axis (through the cg)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="control.moment_x" valueReference="61" description="External control moment about the cg, body x axis" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="wind.north" valueReference="57" description="Wind velocity relative to the Earth, north component (NED)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="control.moment_y" valueReference="62" description="External control moment about the cg, body y axis" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="wind.east" valueReference="58" description="Wind velocity relative to the Earth, east component (NED)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="control.moment_z" valueReference="63" description="External control moment about the cg, body z axis" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="wind.down" valueReference="59" description="Wind velocity relative to the Earth, down component (NED)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="position.altitude" valueReference="64" description="Altitude above the reference surface (WGS-84 ellipsoid or sphere)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="control.force_x" valueReference="60" description="External control force, body x axis (through the cg)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="position.latitude" valueReference="65" description="Latitude (geodetic on WGS-84, geocentric on the sphere)" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="control.force_y" valueReference="61" description="External control force, body y axis (through the cg)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="position.longitude" valueReference="66" description="Longitude, east positive" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="control.force_z" valueReference="62" description="External control force, body z axis (through the cg)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="velocity.airspeed" valueReference="67" description="Speed relative to the air" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="control.moment_x" valueReference="63" description="External control moment about the cg, body x axis" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="velocity.mach" valueReference="68" description="Mach number (airspeed over local speed of sound)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="control.moment_y" valueReference="64" description="External control moment about the cg, body y axis" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="velocity.dynamic_pressure" valueReference="69" description="Dynamic pressure 0.5 rho V^2 (air-relative)" causality="output" variability="continuous">
-      <Real unit="Pa"/>
+    <ScalarVariable name="control.moment_z" valueReference="65" description="External control moment about the cg, body z axis" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="velocity.flight_path_angle" valueReference="70" description="Flight-path angle of the Earth-relative velocity above the local horizontal" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="position.altitude" valueReference="66" description="Altitude above the reference surface (WGS-84 ellipsoid or sphere)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="velocity.heading" valueReference="71" description="Heading of the Earth-relative velocity, clockwise from north" causality="output" variability="continuous">
+    <ScalarVariable name="position.latitude" valueReference="67" description="Latitude (geodetic on WGS-84, geocentric on the sphere)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="velocity.north" valueReference="72" description="Earth-relative velocity, north (NED)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="position.longitude" valueReference="68" description="Longitude, east positive" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="velocity.east" valueReference="73" description="Earth-relative velocity, east (NED)" causality="output" variability="continuous">
+    <ScalarVariable name="velocity.airspeed" valueReference="69" description="Speed relative to the air" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="velocity.down" valueReference="74" description="Earth-relative velocity, down (NED)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="velocity.mach" valueReference="70" description="Mach number (airspeed over local speed of sound)" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="attitude.phi" valueReference="75" description="Roll Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="velocity.dynamic_pressure" valueReference="71" description="Dynamic pressure 0.5 rho V^2 (air-relative)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="attitude.theta" valueReference="76" description="Pitch Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+    <ScalarVariable name="velocity.flight_path_angle" valueReference="72" description="Flight-path angle of the Earth-relative velocity above the local horizontal" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="attitude.psi" valueReference="77" description="Yaw Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+    <ScalarVariable name="velocity.heading" valueReference="73" description="Heading of the Earth-relative velocity, clockwise from north" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="attitude.alpha" valueReference="78" description="Angle of attack atan2(w, u) of the air-relative velocity in body axes" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- index 91 -->
-    <ScalarVariable name="attitude.beta" valueReference="79" description="Sideslip asin(v/V) of the air-relative velocity in body axes" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="attitude.alpha_total" valueReference="80" description="Total angle of attack between the body axis and the air-relative velocity" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="rates.p" valueReference="81" description="Body rate about x, relative to inertial space, body axes" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="rates.q" valueReference="82" description="Body rate about y, relative to inertial space, body axes" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="rates.r" valueReference="83" description="Body rate about z, relative to inertial space, body axes" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="atmosphere.density" valueReference="84" description="Free-stream air density" causality="output" variability="continuous">
-      <Real unit="kg/m3"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="atmosphere.temperature" valueReference="85" description="Free-stream air temperature" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <!-- index 98 -->
-    <ScalarVariable name="atmosphere.pressure" valueReference="86" description="Free-stream static pressure" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <!-- index 99 -->
-    <ScalarVariable name="atmosphere.speed_of_sound" valueReference="87" description="Free-stream speed of sound" causality="output" variability="continuous">
+    <ScalarVariable name="velocity.north" valueReference="74" description="Earth-relative velocity, north (NED)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="velocity.east" valueReference="75" description="Earth-relative velocity, east (NED)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="velocity.down" valueReference="76" description="Earth-relative velocity, down (NED)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="attitude.phi" valueReference="77" description="Roll Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="attitude.theta" valueReference="78" description="Pitch Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="attitude.psi" valueReference="79" description="Yaw Euler angle relative to local NED (3-2-1)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="attitude.alpha" valueReference="80" description="Angle of attack atan2(w, u) of the air-relative velocity in body axes" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="attitude.beta" valueReference="81" description="Sideslip asin(v/V) of the air-relative velocity in body axes" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="attitude.alpha_total" valueReference="82" description="Total angle of attack between the body axis and the air-relative velocity" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="rates.p" valueReference="83" description="Body rate about x, relative to inertial space, body axes" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="aero.force_x" valueReference="88" description="Aerodynamic force, body x axis" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="rates.q" valueReference="84" description="Body rate about y, relative to inertial space, body axes" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="aero.force_y" valueReference="89" description="Aerodynamic force, body y axis" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="rates.r" valueReference="85" description="Body rate about z, relative to inertial space, body axes" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="aero.force_z" valueReference="90" description="Aerodynamic force, body z axis" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="atmosphere.density" valueReference="86" description="Free-stream air density" causality="output" variability="continuous">
+      <Real unit="kg/m3"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="aero.moment_x" valueReference="91" description="Aerodynamic moment about the cg, body x axis" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="atmosphere.temperature" valueReference="87" description="Free-stream air temperature" causality="output" variability="continuous">
+      <Real unit="K"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="aero.moment_y" valueReference="92" description="Aerodynamic moment about the cg, body y axis" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="atmosphere.pressure" valueReference="88" description="Free-stream static pressure" causality="output" variability="continuous">
+      <Real unit="Pa"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="aero.moment_z" valueReference="93" description="Aerodynamic moment about the cg, body z axis" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="atmosphere.speed_of_sound" valueReference="89" description="Free-stream speed of sound" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="aero.ca" valueReference="94" description="Axial-force coefficient C_A (positive rearward; reference area pi d^2/4)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.force_x" valueReference="90" description="Aerodynamic force, body x axis" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="aero.cn" valueReference="95" description="Normal-force coefficient C_N in the plane of the total angle of attack (positive away from the windward side)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.force_y" valueReference="91" description="Aerodynamic force, body y axis" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="aero.cm" valueReference="96" description="Pitching-moment coefficient C_m about the cg in the plane of the total angle of attack (positive nose-up, i.e. increasing alpha_total; reference length d)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.force_z" valueReference="92" description="Aerodynamic force, body z axis" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="aero.cn_alpha" valueReference="97" description="Normal-force derivative dC_N/dalpha at the current state, per rad" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.moment_x" valueReference="93" description="Aerodynamic moment about the cg, body x axis" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="aero.cm_alpha" valueReference="98" description="Pitching-moment derivative dC_m/dalpha about the cg, per rad (positive: statically unstable)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.moment_y" valueReference="94" description="Aerodynamic moment about the cg, body y axis" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="aero.cm_q" valueReference="99" description="Pitch-damping derivative C_mq, per unit q d/V" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="aero.moment_z" valueReference="95" description="Aerodynamic moment about the cg, body z axis" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="aero.cm_alphadot" valueReference="100" description="Convective time-lag derivative C_m,alphadot, per unit alphadot d/V" causality="output" variability="continuous">
+    <ScalarVariable name="aero.ca" valueReference="96" description="Axial-force coefficient C_A (positive rearward; reference area pi d^2/4)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="aero.cm_damping" valueReference="101" description="Damping sum C_mq + C_m,alphadot, per unit rate d/V (thesis Fig. 12 C_m,thetadot uses rate d/U: same thing for U = V)" causality="output" variability="continuous">
+    <ScalarVariable name="aero.cn" valueReference="97" description="Normal-force coefficient C_N in the plane of the total angle of attack (positive away from the windward side)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="aero.cy_p_alpha" valueReference="102" description="Magnus FORCE coefficient (thesis C_Yp,alpha; McCoy C_Np,alpha): F = qbar S (p d/V) C sin(alpha_total) along v x x_body / |v x x_body|; negative for the classical direction" causality="output" variability="continuous">
+    <ScalarVariable name="aero.cm" valueReference="98" description="Pitching-moment coefficient C_m about the cg in the plane of the total angle of attack (positive nose-up, i.e. increasing alpha_total; reference length d)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="aero.cn_p_alpha" valueReference="103" description="Magnus MOMENT coefficient about the cg (thesis C_Np,alpha; McCoy C_Mp,alpha): M = qbar S d (p d/V) C sin(alpha_total) along the crossflow direction" causality="output" variability="continuous">
+    <ScalarVariable name="aero.cn_alpha" valueReference="99" description="Normal-force derivative dC_N/dalpha at the current state, per rad" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="aero.x_cp" valueReference="104" description="Centre of pressure of the normal force, behind the nose tip: x_cg - C_m d / C_N" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="aero.cm_alpha" valueReference="100" description="Pitching-moment derivative dC_m/dalpha about the cg, per rad (positive: statically unstable)" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="thermal.q_convective" valueReference="105" description="Stagnation-point convective heat flux with blowing (Tauber hot wall 5.1.1 x Putz-Bartlett 5.1.3-5.1.6)" causality="output" variability="continuous">
-      <Real unit="W/m2"/>
+    <ScalarVariable name="aero.cm_q" valueReference="101" description="Pitch-damping derivative C_mq, per unit q d/V" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="thermal.q_convective_unblown" valueReference="106" description="Stagnation-point convective heat flux without blowing (Tauber hot wall, 5.1.1)" causality="output" variability="continuous">
-      <Real unit="W/m2"/>
+    <ScalarVariable name="aero.cm_alphadot" valueReference="102" description="Convective time-lag derivative C_m,alphadot, per unit alphadot d/V" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="thermal.q_radiative" valueReference="107" description="Stagnation-point radiative heat flux absorbed by the wall (Probstein radiation slip 5.2.1 with Park-Bowen opacity)" causality="output" variability="continuous">
-      <Real unit="W/m2"/>
+    <ScalarVariable name="aero.cm_damping" valueReference="103" description="Damping sum C_mq + C_m,alphadot, per unit rate d/V (thesis Fig. 12 C_m,thetadot uses rate d/U: same thing for U = V)" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="thermal.q_radiative_blackbody" valueReference="108" description="Black-body limit of the radiative flux, sigma (T_s^4 - T_w^4)" causality="output" variability="continuous">
-      <Real unit="W/m2"/>
+    <ScalarVariable name="aero.cy_p_alpha" valueReference="104" description="Magnus FORCE coefficient (thesis C_Yp,alpha; McCoy C_Np,alpha): F = qbar S (p d/V) C sin(alpha_total) along v x x_body / |v x x_body|; negative for the classical direction" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="thermal.shock_temperature" valueReference="109" description="Post-shock (shock-layer) temperature from the enthalpy correlation 5.2.3" causality="output" variability="continuous">
-      <Real unit="K"/>
+    <ScalarVariable name="aero.cn_p_alpha" valueReference="105" description="Magnus MOMENT coefficient about the cg (thesis C_Np,alpha; McCoy C_Mp,alpha): M = qbar S d (p d/V) C sin(alpha_total) along the crossflow direction" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="thermal.stagnation_pressure" valueReference="110" description="Stagnation (pitot) pressure behind the normal shock" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <!-- index 123 -->
-    <ScalarVariable name="thermal.blowing_parameter" valueReference="111" description="Putz-Bartlett mass-addition parameter B (5.1.3)" causality="output" variability="continuous">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 124 -->
-    <ScalarVariable name="thermal.goulard" valueReference="112" description="Goulard number 2 sigma T_s^4 / (0.5 rho U^3) (thesis 7.2.6.1)" causality="output" variability="continuous">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 125 -->
-    <ScalarVariable name="thermal.mass_loss_rate" valueReference="113" description="Ablation mass-loss rate at the tip (convective + radiative); 0 when thermal.ablation is false" causality="output" variability="continuous">
-      <Real unit="kg/s"/>
-    </ScalarVariable>
-    <!-- index 126 -->
-    <ScalarVariable name="thermal.mass_lost" valueReference="114" description="Mass ablated since the start" causality="output" variability="continuous">
-      <Real unit="kg"/>
-    </ScalarVariable>
-    <!-- index 127 -->
-    <ScalarVariable name="thermal.mass_lost_convective" valueReference="115" description="Mass ablated by convective heating since the start" causality="output" variability="continuous">
-      <Real unit="kg"/>
-    </ScalarVariable>
-    <!-- index 128 -->
-    <ScalarVariable name="thermal.mass_lost_radiative" valueReference="116" description="Mass ablated by radiative heating since the start" causality="output" variability="continuous">
-      <Real unit="kg"/>
-    </ScalarVariable>
-    <!-- index 129 -->
-    <ScalarVariable name="thermal.nose_radius" valueReference="117" description="Current nose radius (grows as the nose recedes shape-preservingly)" causality="output" variability="continuous">
+    <ScalarVariable name="aero.x_cp" valueReference="106" description="Centre of pressure of the normal force, behind the nose tip: x_cg - C_m d / C_N" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="thermal.q_convective" valueReference="107" description="Stagnation-point convective heat flux with blowing (Tauber hot wall 5.1.1 x Putz-Bartlett 5.1.3-5.1.6)" causality="output" variability="continuous">
+      <Real unit="W/m2"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="thermal.q_convective_unblown" valueReference="108" description="Stagnation-point convective heat flux without blowing (Tauber hot wall, 5.1.1)" causality="output" variability="continuous">
+      <Real unit="W/m2"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="thermal.q_radiative" valueReference="109" description="Stagnation-point radiative heat flux absorbed by the wall (Probstein radiation slip 5.2.1 with Park-Bowen opacity)" causality="output" variability="continuous">
+      <Real unit="W/m2"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="thermal.q_radiative_blackbody" valueReference="110" description="Black-body limit of the radiative flux, sigma (T_s^4 - T_w^4)" causality="output" variability="continuous">
+      <Real unit="W/m2"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="thermal.shock_temperature" valueReference="111" description="Post-shock (shock-layer) temperature from the enthalpy correlation 5.2.3" causality="output" variability="continuous">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="thermal.stagnation_pressure" valueReference="112" description="Stagnation (pitot) pressure behind the normal shock" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="thermal.blowing_parameter" valueReference="113" description="Putz-Bartlett mass-addition parameter B (5.1.3)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="thermal.nose_radius_ratio" valueReference="118" description="Current nose radius over base radius r_n/r_b" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.goulard" valueReference="114" description="Goulard number 2 sigma T_s^4 / (0.5 rho U^3) (thesis 7.2.6.1)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="thermal.heat_absorbed" valueReference="119" description="Heat absorbed by the nose since the start (convective + radiative), equal to thermal.mass_lost times thermal.heat_of_ablation" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="thermal.mass_loss_rate" valueReference="115" description="Ablation mass-loss rate at the tip (convective + radiative); 0 when thermal.ablation is false" causality="output" variability="continuous">
+      <Real unit="kg/s"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="vehicle.current_mass" valueReference="120" description="Current vehicle mass (vehicle.mass less the ablated mass)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.mass_lost" valueReference="116" description="Mass ablated since the start" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="stability.gyroscopic" valueReference="121" description="Gyroscopic stability factor S_g = P^2/(4M) of linear theory from the current coefficients (equals thesis Eq. 6.1.1); &gt; 1 needed" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="thermal.mass_lost_convective" valueReference="117" description="Mass ablated by convective heating since the start" causality="output" variability="continuous">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="stability.dynamic" valueReference="122" description="Dynamic stability factor S_d = 2T/H of linear theory (McCoy; errata of thesis Eq. 6.2.1); both modes damped iff 1/S_g &lt; S_d (2 - S_d)" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="thermal.mass_lost_radiative" valueReference="118" description="Mass ablated by radiative heating since the start" causality="output" variability="continuous">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="stability.dynamic_thesis" valueReference="123" description="The thesis's printed Eq. 6.2.1 (coefficients converted to its p d/(2V) normalisation), for comparison" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="thermal.nose_radius" valueReference="119" description="Current nose radius (grows as the nose recedes shape-preservingly)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="stability.margin" valueReference="124" description="S_g - 1/(S_d (2 - S_d)): positive when linear theory predicts both modes damped; -1e12 when no spin can stabilise (S_d outside (0, 2) or H &lt;= 0), +1e12 when every spin does" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.nose_radius_ratio" valueReference="120" description="Current nose radius over base radius r_n/r_b" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="stability.required_spin" valueReference="125" description="Spin for S_g = 1 at the current flight condition (0 for a statically stable body)" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="thermal.heat_absorbed" valueReference="121" description="Heat absorbed by the nose since the start (convective + radiative), equal to thermal.mass_lost times thermal.heat_of_ablation" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="stability.required_spin_full" valueReference="126" description="Spin that satisfies the full criterion 1/S_g &lt; S_d (2 - S_d) at the current condition; -1 where none exists" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="vehicle.current_mass" valueReference="122" description="Current vehicle mass (vehicle.mass less the ablated mass)" causality="output" variability="continuous">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="stability.fast_frequency" valueReference="127" description="Turning rate of the fast (nutation) epicyclic mode" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="stability.gyroscopic" valueReference="123" description="Gyroscopic stability factor S_g = P^2/(4M) of linear theory from the current coefficients (equals thesis Eq. 6.1.1); &gt; 1 needed" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="stability.fast_damping" valueReference="128" description="Damping exponent of the fast mode (negative: damped)" causality="output" variability="continuous">
-      <Real unit="1/s"/>
+    <ScalarVariable name="stability.dynamic" valueReference="124" description="Dynamic stability factor S_d = 2T/H of linear theory (McCoy; errata of thesis Eq. 6.2.1); both modes damped iff 1/S_g &lt; S_d (2 - S_d)" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="stability.slow_frequency" valueReference="129" description="Turning rate of the slow (precession) epicyclic mode" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="stability.dynamic_thesis" valueReference="125" description="The thesis's printed Eq. 6.2.1 (coefficients converted to its p d/(2V) normalisation), for comparison" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="stability.slow_damping" valueReference="130" description="Damping exponent of the slow mode (negative: damped)" causality="output" variability="continuous">
-      <Real unit="1/s"/>
+    <ScalarVariable name="stability.margin" valueReference="126" description="S_g - 1/(S_d (2 - S_d)): positive when linear theory predicts both modes damped; -1e12 when no spin can stabilise (S_d outside (0, 2) or H &lt;= 0), +1e12 when every spin does" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="stability.yaw_of_repose" valueReference="131" description="Yaw of repose 2 I_x p g cos(gamma) / (rho S d V^3 C_M,alpha) (McCoy), clamped to +-pi/2" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="stability.required_spin" valueReference="127" description="Spin for S_g = 1 at the current flight condition (0 for a statically stable body)" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 144 -->
+    <ScalarVariable name="stability.required_spin_full" valueReference="128" description="Spin that satisfies the full criterion 1/S_g &lt; S_d (2 - S_d) at the current condition; -1 where none exists" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="stability.fast_frequency" valueReference="129" description="Turning rate of the fast (nutation) epicyclic mode" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="stability.fast_damping" valueReference="130" description="Damping exponent of the fast mode (negative: damped)" causality="output" variability="continuous">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="stability.slow_frequency" valueReference="131" description="Turning rate of the slow (precession) epicyclic mode" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="stability.slow_damping" valueReference="132" description="Damping exponent of the slow mode (negative: damped)" causality="output" variability="continuous">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="stability.yaw_of_repose" valueReference="133" description="Yaw of repose 2 I_x p g cos(gamma) / (rho S d V^3 C_M,alpha) (McCoy), clamped to +-pi/2" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 150 -->
     <ScalarVariable name="status.impact" valueReference="7" description="True once the vehicle has reached the ground (altitude 0); the step that hits it ends there with fmi2Discard" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 145 -->
+    <!-- index 151 -->
     <ScalarVariable name="status.tumbling" valueReference="8" description="True once the total angle of attack has exceeded analysis.tumble_threshold (latched)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
@@ -729,6 +747,12 @@
       <Unknown index="143"/>
       <Unknown index="144"/>
       <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="20"/>
@@ -736,12 +760,6 @@
       <Unknown index="22"/>
       <Unknown index="23"/>
       <Unknown index="24"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
@@ -806,6 +824,12 @@
       <Unknown index="143"/>
       <Unknown index="144"/>
       <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -36,8 +36,10 @@
 //!
 //! `h` (4.2.1.3, with "L" read as L/d, errata):
 //! `h = 1.3 T/T' + 0.04 + [1 − 0.23 ν² + 0.0159 ν⁴] · 1.24/√|1 − M∞²|`, `ν = (p d/2V)(L/d)`.
-//! `ν` is limited to [`MagnusOptions::max_spin_parameter`] (the quartic fit grows without bound as
-//! V → 0 at fixed p), and `|1 − M∞²|` to at least 0.25 (the term is singular at M = 1; the theory is
+//! `ν` is limited to [`MagnusOptions::max_spin_parameter`] (default 5.5, just above the thesis's
+//! own launch value 5.4: the quartic fit grows as ν⁴ and, extrapolated to the low speeds after a
+//! tumble, pumps more energy into the coning motion than the airstream holds), and the supersonic
+//! factor is held at its Mach-2 value below Mach 2 (it is singular at M = 1; the theory is
 //! supersonic).
 //!
 //! Compressibility (4.2.1.4, Eckert, turbulent): `T'/T = 1 + 0.037 M² + 0.5 (T_w/T − 1)`, read as
@@ -159,8 +161,9 @@ pub struct MagnusOptions {
     pub wall_temperature_k: f64,
     /// Nose-blunting velocity correction. Default [`BluntingCorrection::DEFAULT`].
     pub blunting: BluntingCorrection,
-    /// Upper limit of the spin parameter ν = (p d/2V)(L/d) inside h. Default 10 (the baseline
-    /// launch condition has ν ≈ 5.4, so the thesis condition is unaffected).
+    /// Upper limit of the spin parameter ν = (p d/2V)(L/d) inside h. Default 5.5 (the baseline
+    /// launch condition has ν ≈ 5.4, so the thesis condition is unaffected; beyond, the quartic
+    /// of 4.2.1.3 is an extrapolation that grows as ν⁴).
     pub max_spin_parameter: f64,
     /// Ablation side force as a fraction of the normal force (thesis 3.2.2.3). Default 0 ("may be
     /// neglected"); experiments give at most about 0.01. Used by [`ablation_side_force`] callers.
@@ -174,7 +177,7 @@ impl Default for MagnusOptions {
             reference_temperature: MagnusReferenceTemperature::Edge,
             wall_temperature_k: 4000.0,
             blunting: BluntingCorrection::DEFAULT,
-            max_spin_parameter: 10.0,
+            max_spin_parameter: 5.5,
             ablation_side_force_ratio: 0.0,
         }
     }
@@ -375,7 +378,9 @@ pub fn magnus_factors(
     };
     let nu2 = nu * nu;
     let bracket = 1.0 - 0.23 * nu2 + 0.0159 * nu2 * nu2;
-    let h = 1.3 / tau + 0.04 + bracket * 1.24 / (1.0 - mach * mach).abs().max(0.25).sqrt();
+    // The supersonic factor 1.24/sqrt|1 − M²| is held at its Mach-2 value below Mach 2: the
+    // theory is a supersonic one and the factor is singular at M = 1.
+    let h = 1.3 / tau + 0.04 + bracket * 1.24 / (mach * mach - 1.0).max(3.0).sqrt();
     MagnusFactors {
         h,
         reference_temperature_ratio: tau,

@@ -718,6 +718,49 @@ fn build() -> Vec<Variable> {
         |p| f64::from(p.aero.model),
         |p, v| p.aero.model = v as i32,
     );
+    t.choice(
+        "aero.evaluation",
+        "How the surface-pressure coefficients are evaluated (aero.model 2, 3)",
+        false,
+        EVALUATIONS,
+        |p| f64::from(p.aero.evaluation),
+        |p, v| p.aero.evaluation = v as i32,
+    );
+    t.choice(
+        "aero.alphadot_reading",
+        "Reading of the alpha-dot (convective time-lag) terms of App. B.2c/d",
+        false,
+        ALPHADOT_READINGS,
+        |p| f64::from(p.aero.alphadot_reading),
+        |p, v| p.aero.alphadot_reading = v as i32,
+    );
+    t.choice(
+        "aero.magnus.model",
+        "Magnus force and moment model (thesis 4.2.1)",
+        false,
+        MAGNUS_MODELS,
+        |p| f64::from(p.aero.magnus_model),
+        |p, v| p.aero.magnus_model = v as i32,
+    );
+    t.choice(
+        "aero.magnus.reference_temperature",
+        "Mach number in Eckert's reference temperature 4.2.1.4",
+        false,
+        MAGNUS_TEMPERATURES,
+        |p| f64::from(p.aero.magnus_reference_temperature),
+        |p, v| p.aero.magnus_reference_temperature = v as i32,
+    );
+    t.param(
+        "aero.magnus.wall_temperature",
+        "K",
+        "Side-wall temperature T_w in 4.2.1.4 (default 4000 K: the ablating wall)",
+        Some(1.0),
+        Some(2.0e4),
+        false,
+        |p| p.aero.magnus_wall_temperature_k,
+        |p, v| p.aero.magnus_wall_temperature_k = v,
+    );
+    t.param("aero.ablation_side_force_ratio", "1", "Ablation side force as a fraction of the normal force, opposite to the Magnus force, at the forebody planform centroid (thesis 3.2.2.3; default 0, 'may be neglected')", Some(0.0), Some(1.0), false, |p| p.aero.ablation_side_force_ratio, |p, v| p.aero.ablation_side_force_ratio = v);
     t.param(
         "aero.coeff.cd0",
         "1",
