@@ -15,12 +15,12 @@ fn table_matches_direct_integration_along_the_default_flight() {
     let mut p = Parameters::default();
     p.aero.evaluation = 2;
     let direct = Simulator::new(p, 0.0).unwrap();
-    // The default flight tumbles within 0.2 s, so its first 0.4 s sweep α_t from 1° through
+    // The default flight tumbles within 0.3 s, so its first 0.8 s sweep α_t from 1° through
     // 180° at Mach 30 down to ~14, with the nose radius growing: the whole table is exercised.
     let mut sim = table.clone();
     let mut worst = [0.0f64; 6];
     let mut alphas = Vec::new();
-    for k in 1..=200 {
+    for k in 1..=400 {
         sim.step_to(k as f64 * 2e-3).unwrap();
         let y = StateVector::from(sim.state().y);
         let kin = sim.rigid_body().kinematics(sim.time_s(), &y);
