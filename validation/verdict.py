@@ -612,9 +612,19 @@ def sensitivity_statement(scans, sens, sweeps, missing):
     c73_6 = {v: bounded_spins(recs) for (c, v), recs in sens.items() if c == "thesis 7.3"}
     c73_6["default"] = bounded_spins(sweeps["thesis 7.3"])
     parts = []
-    parts.append("For the baseline the answer does not depend on the documented readings: "
-                 + ("no corrected-Magnus variant gives a stable spin, in linear theory at launch or in the "
-                    "6-DOF." if none_stable else "**at least one variant changes it** (see the table)."))
+    changed = [v for v in corrected if base_windows.get(v) or base_6dof.get(v)]
+    if none_stable:
+        parts.append("For the baseline the answer does not depend on the documented readings: no "
+                     "corrected-Magnus variant gives a stable spin, in linear theory at launch or in the 6-DOF.")
+    else:
+        parts.append("For the baseline the answer depends on the documented readings: "
+                     + "; ".join(f"**{v}** gives a stable spin ("
+                                 + ", ".join(filter(None, [
+                                     "launch margin > 0" if base_windows.get(v) else "",
+                                     ("6-DOF bounded at " + ", ".join(f"{x:,.0f}" for x in base_6dof[v])
+                                      + " rad/s") if base_6dof.get(v) else ""])) + ")"
+                                 for v in changed)
+                     + "; every other corrected-Magnus variant leaves it unstable (see the table).")
     parts.append(
         "At 17 000 rad/s the free-stream reading of 4.2.1.4 multiplies the Magnus force coefficient "
         f"by {f17['aero.cy_p_alpha'] / d17['aero.cy_p_alpha']:.1f} and moves S_d from "
