@@ -249,12 +249,6 @@ pub enum ParameterError {
         value: f64,
         range: &'static str,
     },
-    #[error("{name} = {value}: not implemented yet; allowed {range}")]
-    NotImplemented {
-        name: &'static str,
-        value: f64,
-        range: &'static str,
-    },
     #[error(transparent)]
     Geometry(#[from] GeometryError),
     #[error(transparent)]
