@@ -217,6 +217,29 @@ pub struct Instance<M: Model> {
     resource_dir: Option<std::path::PathBuf>,
     log: Log,
     model: M,
+    /// Model indices of the value references of the current get (kept to reuse its allocation).
+    scratch: Vec<usize>,
+    /// The values of the current [`Instance::get_as`] (kept to reuse its allocation).
+    values: Vec<f64>,
+}
+
+/// The model indices of `vrs` (each of base type `base`) appended to `out`; the error names
+/// the first unknown value reference.
+fn resolve_into(info: &crate::ModelInfo, base: BaseType, vrs: &[u32], out: &mut Vec<usize>) -> Res {
+    out.clear();
+    out.reserve(vrs.len());
+    for &vr in vrs {
+        match info.index_of(vr) {
+            Some(i) if info.base_type_of(i) == base => out.push(i),
+            _ => {
+                return Err((
+                    Status::Error,
+                    format!("unknown {base:?} value reference {vr}"),
+                ))
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Why a String argument of fmi2SetString cannot be read (found by the version's glue before
@@ -292,6 +315,8 @@ impl<M: Model> Instance<M> {
             resource_dir: None,
             log: Log::new(logging_on),
             model: M::new(),
+            scratch: Vec::new(),
+            values: Vec::new(),
         };
         if let Some(uri) = resource_location {
             let path = resource_path(uri);
@@ -508,19 +533,9 @@ impl<M: Model> Instance<M> {
 
     /// Resolve value references of one base type to variable indices.
     fn resolve(&self, base: BaseType, vrs: &[u32]) -> Res<Vec<usize>> {
-        let info = M::info();
-        vrs.iter()
-            .map(|&vr| {
-                info.index_of(vr)
-                    .filter(|&i| info.variables[i].base_type() == base)
-                    .ok_or_else(|| {
-                        (
-                            Status::Error,
-                            format!("unknown {base:?} value reference {vr}"),
-                        )
-                    })
-            })
-            .collect()
+        let mut out = Vec::with_capacity(vrs.len());
+        resolve_into(M::info(), base, vrs, &mut out)?;
+        Ok(out)
     }
 
     /// Read values of one base type (Integer covers Enumeration).
@@ -530,15 +545,52 @@ impl<M: Model> Instance<M> {
             if base == BaseType::String {
                 return err("String values are read with fmi2GetString");
             }
-            let indices = self.resolve(base, vrs)?;
-            let vars = &M::info().variables;
-            let is_time = |i: usize| vars[i].causality == Causality::Independent;
+            // The indices go into the instance's buffer (no allocation per call once it is
+            // large enough), which is put back below whatever the outcome.
+            let mut indices = std::mem::take(&mut self.scratch);
+            let resolved = resolve_into(M::info(), base, vrs, &mut indices);
+            let r = resolved.and_then(|()| self.get_resolved(&indices, out));
+            self.scratch = indices;
+            r
+        })();
+        self.finish("fmi2Get", r)
+    }
+
+    /// [`Instance::get`] converted by `conv` into `out` (an FMI version's value type), which is
+    /// written only when the status is OK or Warning; no allocation per call once the instance's
+    /// buffer is large enough.
+    pub fn get_as<T>(
+        &mut self,
+        base: BaseType,
+        vrs: &[u32],
+        out: &mut [T],
+        conv: impl Fn(f64) -> T,
+    ) -> Status {
+        let mut buf = std::mem::take(&mut self.values);
+        buf.clear();
+        buf.resize(vrs.len(), 0.0);
+        let s = self.get(base, vrs, &mut buf);
+        if s <= Status::Warning {
+            for (o, &v) in out.iter_mut().zip(&buf) {
+                *o = conv(v);
+            }
+        }
+        self.values = buf;
+        s
+    }
+
+    /// [`Instance::get`] after the value references were resolved to `indices`.
+    fn get_resolved(&mut self, indices: &[usize], out: &mut [f64]) -> Res {
+        {
+            let info = M::info();
+            let vars = &info.variables;
+            let is_time = |i: usize| info.is_independent(i);
             if !indices.iter().any(|&i| is_time(i)) {
                 // The usual case: every value from the model, straight into `out`.
                 if !indices.is_empty() {
                     let (mut ctx, model) = self.context();
                     model
-                        .get(&mut ctx, &indices, out)
+                        .get(&mut ctx, indices, out)
                         .map_err(|e| (Status::Error, e))?;
                 }
             } else {
@@ -572,8 +624,7 @@ impl<M: Model> Instance<M> {
                 ));
             }
             Ok(())
-        })();
-        self.finish("fmi2Get", r)
+        }
     }
 
     /// The per-variable set rule: causality and variability against the current state.

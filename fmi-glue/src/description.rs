@@ -225,6 +225,9 @@ pub struct ModelInfo {
     /// The value references of each array's elements, parallel to `arrays`.
     array_elements: Vec<Vec<u32>>,
     index: VrIndex,
+    /// Base type and "is the independent variable" of `variables[i]`, compact (what a get or set
+    /// checks for every value it resolves).
+    kinds: Vec<(BaseType, bool)>,
     guid: String,
 }
 
@@ -319,10 +322,16 @@ impl ModelInfo {
             arrays: Vec::new(),
             array_elements: Vec::new(),
             index: VrIndex::Sparse(HashMap::new()),
+            kinds: Vec::new(),
             guid: String::new(),
         };
         info.check()?;
         info.index = VrIndex::new(&info.variables);
+        info.kinds = info
+            .variables
+            .iter()
+            .map(|v| (v.base_type(), v.causality == Causality::Independent))
+            .collect();
         info.guid = guid_of(&info.fingerprint());
         Ok(info)
     }
@@ -540,6 +549,18 @@ impl ModelInfo {
     /// Index into `variables` of the variable with this value reference.
     pub fn index_of(&self, value_reference: u32) -> Option<usize> {
         self.index.get(value_reference)
+    }
+
+    /// `variables[i].base_type()`, from a compact table.
+    #[inline]
+    pub fn base_type_of(&self, i: usize) -> BaseType {
+        self.kinds[i].0
+    }
+
+    /// Whether `variables[i]` is the independent variable (time), from a compact table.
+    #[inline]
+    pub fn is_independent(&self, i: usize) -> bool {
+        self.kinds[i].1
     }
 
     /// The variable named `name`.

@@ -443,14 +443,7 @@ pub unsafe fn get_values<M: Model, T: Copy>(
         let Some(out) = slice_mut(value, nvr) else {
             return null_arg(comp, func, "value");
         };
-        let mut buf = vec![0.0; nvr];
-        let s = comp.inst.get(base, vrs, &mut buf);
-        if s <= Status::Warning {
-            for (o, v) in out.iter_mut().zip(buf) {
-                *o = conv(v);
-            }
-        }
-        s
+        comp.inst.get_as(base, vrs, out, conv)
     })
 }
 

@@ -573,14 +573,7 @@ pub unsafe fn get_values<M: Model, T: Copy>(
         if !check_int_width(comp, func, width, &vrs) {
             return Status::Error;
         }
-        let mut buf = vec![0.0; vrs.len()];
-        let s = comp.inst.get(base, &vrs, &mut buf);
-        if s <= Status::Warning {
-            for (o, v) in out.iter_mut().zip(buf) {
-                *o = conv(v);
-            }
-        }
-        s
+        comp.inst.get_as(base, &vrs, out, conv)
     })
 }
 

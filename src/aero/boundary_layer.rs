@@ -46,6 +46,7 @@ use serde::{Deserialize, Serialize};
 use super::magnus::sutherland_viscosity;
 use super::newtonian::cpmax_rayleigh;
 use crate::environment::atmosphere::{GAS_CONSTANT_AIR_J_KG_K, HEAT_CAPACITY_RATIO_AIR};
+use crate::math::powers::{is_gamma_7_5, pow_2_5, pow_3_5};
 use crate::math::quadrature::rule;
 use crate::validity::RangeFlags;
 use crate::vehicle::{BodyShape, Segment};
@@ -69,6 +70,7 @@ pub const REFERENCE_TEMPERATURE_LIMIT_K: f64 = 3000.0;
 pub const EDGE_MACH_LIMIT: f64 = 20.0;
 
 const GAMMA: f64 = HEAT_CAPACITY_RATIO_AIR;
+const _: () = assert!(is_gamma_7_5(GAMMA));
 const R_AIR: f64 = GAS_CONSTANT_AIR_J_KG_K;
 const CP: f64 = GAMMA * R_AIR / (GAMMA - 1.0);
 /// Pr^½, Pr^⅓ and Pr^−⅔ for [`PRANDTL`] (checked in the tests).
@@ -197,8 +199,9 @@ pub struct EdgeConditions {
 fn shock_total_pressure_ratio(p_ratio: f64) -> f64 {
     let g = GAMMA;
     let mn2 = (1.0 + (p_ratio - 1.0) * (g + 1.0) / (2.0 * g)).max(1.0);
-    ((g + 1.0) * mn2 / ((g - 1.0) * mn2 + 2.0)).powf(g / (g - 1.0))
-        * ((g + 1.0) / (2.0 * g * mn2 - (g - 1.0))).powf(1.0 / (g - 1.0))
+    // γ = 1.4: γ/(γ − 1) = 7/2 and 1/(γ − 1) = 5/2 (math::powers).
+    pow_3_5((g + 1.0) * mn2 / ((g - 1.0) * mn2 + 2.0))
+        * pow_2_5((g + 1.0) / (2.0 * g * mn2 - (g - 1.0)))
 }
 
 /// Surface pressure over p∞ on a frustum of inclination `theta` (rad, > 0 forward-facing).
@@ -230,7 +233,7 @@ pub fn edge_conditions(fs: &FreeStream, forebody_theta: f64, theta: f64) -> Edge
         };
     }
     let t0 = 1.0 + 0.5 * (g - 1.0) * mach * mach; // T0/T∞
-    let p0 = t0.powf(g / (g - 1.0)); // p0/p∞ (isentropic)
+    let p0 = pow_3_5(t0); // p0/p∞ (isentropic, γ/(γ − 1) = 7/2)
     let p0_edge = p0 * shock_total_pressure_ratio(pressure_ratio(mach, forebody_theta));
     let pe = pressure_ratio(mach, theta).min(p0_edge);
     let tt = (p0_edge / pe).max(1.0).powf((g - 1.0) / g); // 1 + (γ−1)/2 M_e²
@@ -253,7 +256,8 @@ pub fn laminar_cf(re: f64) -> f64 {
 
 /// Schultz-Grunow local turbulent C_f* at Re* (floored at Re = 10³ to stay finite).
 pub fn turbulent_cf(re: f64) -> f64 {
-    0.370 / re.max(1.0e3).log10().powf(2.584)
+    // (log₁₀ Re)^−2.584 as exp(−2.584 ln log₁₀ Re): cheaper than `powf`, equal to a few ulp.
+    0.370 * (-2.584 * re.max(1.0e3).log10().ln()).exp()
 }
 
 /// Reference-enthalpy properties of one segment and regime.
@@ -388,10 +392,17 @@ pub fn boundary_layer(
             out.validity.reynolds_outside |= rf.rho * u * ell0 / (k_lam * rf.mu) < 1.0e3;
             let c = 0.5 * rf.rho * u * u * 0.664 * (k_lam * rf.mu / (rf.rho * u)).sqrt();
             let q_factor = PRANDTL_M23 * (rf.h_aw - h_w).max(0.0) / u;
-            // ∫ ℓ^(n − ½) dℓ over [a, b] for n = 0..3.
+            // ∫ ℓ^(n − ½) dℓ over [a, b] for n = 0..3, from one square root per end.
             let moments = |a: f64, b: f64| {
-                let m = |p: f64| (b.powf(p) - a.powf(p)) / p;
-                [m(0.5), m(1.5), m(2.5), m(3.5)]
+                let (ra, rb) = (a.sqrt(), b.sqrt());
+                let (mut pa, mut pb) = (ra, rb); // ℓ^(n + ½)
+                let mut out = [0.0; 4];
+                for (n, o) in out.iter_mut().enumerate() {
+                    *o = (pb - pa) / (n as f64 + 0.5);
+                    pa *= a;
+                    pb *= b;
+                }
+                out
             };
             let [i0, i1, i2, i3] = moments(ell0, ell_t);
             let tau_r = c * (alpha * i0 + beta * i1); // ∫ τ r dℓ

@@ -90,9 +90,13 @@
 
 use std::f64::consts::PI;
 
+use crate::math::powers::{is_gamma_7_5, pow_1_5, pow_2_5, pow_3_5};
 use crate::vehicle::{BodyShape, Segment};
 
 const GAMMA: f64 = 1.4;
+const _: () = assert!(is_gamma_7_5(GAMMA));
+/// `MIN_TURBULENT_REYNOLDS^(−1/5)` (= 0.1 for 10⁵).
+const MIN_TURBULENT_REYNOLDS_M02: f64 = 0.1;
 /// `(2/π)(4.05·2/3 − 1.15·4/15)`: the |α| coefficient of the φ-integrated cylinder loading
 /// (printed as 1.52 in 4.2.1.7).
 pub const CYLINDER_ALPHA_COEFFICIENT: f64 = 2.0 / PI * (4.05 * 2.0 / 3.0 - 1.15 * 4.0 / 15.0);
@@ -399,9 +403,10 @@ pub fn edge_state(mach: f64, cone_half_angle_rad: f64) -> EdgeState {
     };
     let m2 = m * m;
     let t0 = 1.0 + 0.5 * (g - 1.0) * m2; // T0/T∞
-    let p0 = t0.powf(g / (g - 1.0)); // p0/p∞
-                                     // Rayleigh pitot p02/p∞ (m ≥ 2 > 1).
-    let pitot = ((g + 1.0).powi(2) * m2 / (4.0 * g * m2 - 2.0 * (g - 1.0))).powf(g / (g - 1.0))
+                                         // γ = 1.4: γ/(γ − 1) = 7/2 and 1/(γ − 1) = 5/2 (math::powers).
+    let p0 = pow_3_5(t0); // p0/p∞
+                          // Rayleigh pitot p02/p∞ (m ≥ 2 > 1).
+    let pitot = pow_3_5((g + 1.0).powi(2) * m2 / (4.0 * g * m2 - 2.0 * (g - 1.0)))
         * (1.0 - g + 2.0 * g * m2)
         / (g + 1.0);
     let cp_max = (pitot - 1.0) / (0.5 * g * m2);
@@ -409,8 +414,8 @@ pub fn edge_state(mach: f64, cone_half_angle_rad: f64) -> EdgeState {
     let p_normal = 1.0 + 2.0 * g / (g + 1.0) * (m2 - 1.0);
     let pc = (1.0 + 0.5 * g * m2 * cp_max * th.sin().powi(2)).min(p_normal);
     let mn2 = 1.0 + (pc - 1.0) * (g + 1.0) / (2.0 * g);
-    let shock_p0_ratio = ((g + 1.0) * mn2 / ((g - 1.0) * mn2 + 2.0)).powf(g / (g - 1.0))
-        * ((g + 1.0) / (2.0 * g * mn2 - (g - 1.0))).powf(1.0 / (g - 1.0));
+    let shock_p0_ratio = pow_3_5((g + 1.0) * mn2 / ((g - 1.0) * mn2 + 2.0))
+        * pow_2_5((g + 1.0) / (2.0 * g * mn2 - (g - 1.0)));
     let expand = |p0_edge: f64| -> (f64, f64) {
         let tt = (p0_edge / pc).max(1.0).powf((g - 1.0) / g); // 1 + (γ−1)/2 M_E²
         let me2 = (tt - 1.0) / (0.5 * (g - 1.0));
@@ -431,7 +436,7 @@ pub fn edge_state(mach: f64, cone_half_angle_rad: f64) -> EdgeState {
 /// Sutherland viscosity of air, Pa·s.
 pub fn sutherland_viscosity(temperature_k: f64) -> f64 {
     let t = temperature_k.max(1.0);
-    1.458e-6 * t.powf(1.5) / (t + 110.4)
+    1.458e-6 * pow_1_5(t) / (t + 110.4)
 }
 
 /// The factors of the Magnus model at a flight condition (for reports and tabulation).
@@ -571,42 +576,71 @@ impl Loading {
     /// carries the afterbody loading 4.2.1.2 with its local radius (cylinder, boattail, flare).
     #[inline]
     fn weight(&self, seg: &Segment, forebody: bool, s: f64) -> f64 {
+        self.shape(seg, forebody, s) * self.delta(s)
+    }
+
+    /// w(s)/δ(s): the weight without the boundary-layer thickness.
+    #[inline]
+    fn shape(&self, seg: &Segment, forebody: bool, s: f64) -> f64 {
         match *seg {
-            Segment::Cone { .. } if !forebody => {
-                1.5 * seg.radius_at_m(s) * self.delta(s) * self.cyl_alpha
-            }
+            Segment::Cone { .. } if !forebody => 1.5 * seg.radius_at_m(s) * self.cyl_alpha,
             Segment::SphericalCap { .. } | Segment::Cone { .. } => {
                 let vc = if self.inv_swallow_m > 0.0 {
                     self.v_sharp + self.v_blunt_excess * (-s * self.inv_swallow_m).exp()
                 } else {
                     self.v_sharp
                 };
-                seg.radius_at_m(s) * self.delta(s) * vc / 3f64.sqrt()
+                seg.radius_at_m(s) * vc / 3f64.sqrt()
             }
-            Segment::Cylinder { radius_m, .. } => 1.5 * radius_m * self.delta(s) * self.cyl_alpha,
+            Segment::Cylinder { radius_m, .. } => 1.5 * radius_m * self.cyl_alpha,
         }
     }
 }
 
-/// (∫ w ds, ∫ w s ds) over the body. A segment starting at the tip is mapped by s = s₁ t⁵, which
-/// makes the s^{4/5} law a polynomial (exact for the sharp cone and the cylinder).
+/// (∫ w ds, ∫ w s ds) over the body, each segment [a, b] in the variable t = s^{1/5} (s = t⁵,
+/// ds = 5t⁴ dt) with 16 Gauss–Legendre points in t. Where the local Reynolds number is above
+/// the law's floor, δ ∝ s^{4/5} = t⁴: the integrand is then a polynomial in t on the cylinder
+/// (degree 8) and on a boattail or flare (degree 13), integrated exactly, and the nose cone
+/// (s from 0) is the same polynomial map as s = b u⁵. No `pow` per node: one for
+/// Re^{−1/5} and one per segment end (issue 13).
 fn integrate(body: &BodyShape, l: &Loading) -> (f64, f64) {
     let (mut i0, mut i1) = (0.0, 0.0);
+    // 0.37 τ Re^{-1/5}; Re = 0 (no flow) leaves every node on the floor branch.
+    let thick = 0.37 * l.tau;
+    let re_m02 = if l.re_per_m > 0.0 {
+        l.re_per_m.powf(-0.2)
+    } else {
+        0.0
+    };
+    let mut t_end = (f64::NAN, 0.0); // (s, s^{1/5}) of the last segment end
+    let mut fifth_root = |s: f64| {
+        if s == t_end.0 {
+            t_end.1
+        } else {
+            let t = if s > 0.0 { s.powf(0.2) } else { 0.0 };
+            t_end = (s, t);
+            t
+        }
+    };
     for seg in &body.segments {
         let (a, b) = seg.span_m();
         if b <= a {
             continue;
         }
         let forebody = body.is_forebody(seg);
+        let (ta, tb) = (fifth_root(a), fifth_root(b));
+        let dt = tb - ta;
         let mut add = |u: f64, wt: f64| {
             // u ∈ [0, 1]
-            let (s, jac) = if a == 0.0 {
-                let u4 = u * u * u * u;
-                (b * u4 * u, 5.0 * b * u4)
+            let t = ta + dt * u;
+            let t4 = (t * t) * (t * t);
+            let s = t4 * t;
+            let delta = if l.re_per_m * s >= MIN_TURBULENT_REYNOLDS {
+                thick * re_m02 * t4
             } else {
-                (a + (b - a) * u, b - a)
+                thick * s * MIN_TURBULENT_REYNOLDS_M02
             };
-            let w = l.weight(seg, forebody, s) * jac * wt;
+            let w = l.shape(seg, forebody, s) * delta * 5.0 * t4 * dt * wt;
             i0 += w;
             i1 += w * s;
         };
@@ -851,6 +885,73 @@ mod tests {
         let e0 = edge_state(30.0, 0.0);
         assert_relative_eq!(e0.mach, 30.0, max_relative = 1e-9);
         assert_relative_eq!(e0.velocity_ratio, 1.0, max_relative = 1e-9);
+    }
+
+    /// The t = s^{1/5} rule of `integrate` (no `pow` per node) against an independent
+    /// quadrature of the same loading in s: 64 panels × 16 points per segment of
+    /// [`magnus_loading_n_per_m`] (which evaluates δ with `powf`), on the thesis body, a
+    /// boattail-and-flare body, at sea level (Re ≈ 5·10⁸ /m, the Reynolds floor only in the first
+    /// 0.2 mm of the cap), at a density whose floor Re·s = 10⁵ falls inside the cylinder (the kink
+    /// of δ) and at 80 km (the whole body on the floor). Tolerance 1e-9 relative without a kink
+    /// (measured 1e-11), 2e-4 with it (measured 8e-5: a 16-point rule of a function with a slope
+    /// jump); issue 13 asks ≤ 0.5 %.
+    #[test]
+    fn integrated_quadrature_matches_a_fine_reference() {
+        use crate::vehicle::AftBody;
+        let bodies = [
+            BodyShape::sphere_cone_cylinder(0.1, 10.0, 0.13, 10f64.to_radians()).expect("body"),
+            BodyShape::with_aft_body(
+                0.1,
+                10.0,
+                0.13,
+                10f64.to_radians(),
+                &AftBody {
+                    boattail_length_m: 0.08,
+                    boattail_angle_rad: 5f64.to_radians(),
+                    flare_length_m: 0.05,
+                    flare_angle_rad: 8f64.to_radians(),
+                },
+            )
+            .expect("body"),
+        ];
+        let opts = MagnusOptions::default();
+        // (density, temperature, tolerance): sea level, Re·s floor inside the cylinder, 80 km.
+        for (rho, t, tol) in [
+            (1.225, 288.15, 1e-9),
+            (3.4e-4, 250.0, 2e-4),
+            (1.8e-5, 198.6, 1e-9),
+        ] {
+            for body in &bodies {
+                let cond = MagnusCondition {
+                    speed_m_s: 8000.0,
+                    density_kg_m3: rho,
+                    temperature_k: t,
+                    mach: 8000.0 / (1.4f64 * 287.053 * t).sqrt(),
+                    spin_rad_s: 17000.0,
+                    alpha_t_rad: 0.05,
+                };
+                let f = magnus_factors(body, &cond, &opts);
+                let l = Loading::new(body, &f, cond.alpha_t_rad, &opts);
+                let (i0, i1) = integrate(body, &l);
+                let scale = -f.h * rho * 17000.0 * 8000.0 * 0.05f64.sin() * 0.5 * PI;
+                let (mut r0, mut r1) = (0.0, 0.0);
+                for seg in &body.segments {
+                    let (a, b) = seg.span_m();
+                    if b > a {
+                        let load = |s: f64| magnus_loading_n_per_m(body, &cond, &opts, s) / scale;
+                        r0 += crate::math::quadrature::integrate(a, b, 64, 16, load);
+                        r1 += crate::math::quadrature::integrate(a, b, 64, 16, |s| s * load(s));
+                    }
+                }
+                assert_relative_eq!(i0, r0, max_relative = tol);
+                assert_relative_eq!(i1, r1, max_relative = tol);
+            }
+        }
+        assert_relative_eq!(
+            MIN_TURBULENT_REYNOLDS.powf(-0.2),
+            MIN_TURBULENT_REYNOLDS_M02,
+            max_relative = 1e-15
+        );
     }
 
     /// Ref.: 4.2.1.3, d/dν of 1 − 0.23 ν² + 0.0159 ν⁴ vanishes at ν² = 0.23/(2·0.0159).

@@ -518,12 +518,20 @@ pub fn cpmax_rayleigh(mach: f64, gamma: f64) -> f64 {
         return 1.0;
     }
     let m2 = m * m;
+    // γ/(γ − 1) = 7/2 for air's γ = 1.4 without `pow` (math::powers; it runs per right-hand side).
+    let isentropic = |x: f64| {
+        if crate::math::powers::is_gamma_7_5(g) {
+            crate::math::powers::pow_3_5(x)
+        } else {
+            x.powf(g / (g - 1.0))
+        }
+    };
     let p0_p = if m >= 1.0 {
-        ((g + 1.0).powi(2) * m2 / (4.0 * g * m2 - 2.0 * (g - 1.0))).powf(g / (g - 1.0))
+        isentropic((g + 1.0).powi(2) * m2 / (4.0 * g * m2 - 2.0 * (g - 1.0)))
             * (1.0 - g + 2.0 * g * m2)
             / (g + 1.0)
     } else {
-        (1.0 + 0.5 * (g - 1.0) * m2).powf(g / (g - 1.0))
+        isentropic(1.0 + 0.5 * (g - 1.0) * m2)
     };
     (p0_p - 1.0) / (0.5 * g * m2)
 }

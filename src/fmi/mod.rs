@@ -27,7 +27,7 @@ use crate::config::{
 use crate::dynamics::ExternalInputs;
 use crate::sim::{output_fields, Outputs, RunState, SimError, Simulator, StepOutcome as SimStep};
 use crate::thermal::Validity;
-use variables::{table, Access};
+use variables::{accesses, table, Access};
 
 /// Model identifier (the shared-library name inside the FMU).
 pub const MODEL_IDENTIFIER: &str = "HyperSpin";
@@ -365,7 +365,53 @@ pub struct HyperSpin {
     /// dropped by every call that may change them (a set of a parameter, input or String, a
     /// step, a state restore, a reset; a new start time rebuilds the provisional simulator).
     /// Always equal, bit for bit, to a fresh [`Simulator::outputs`] (`tests/output_cache.rs`).
-    outputs_cache: Option<Outputs>,
+    outputs_cache: OutputCache,
+}
+
+/// The outputs of the current state ([`HyperSpin::outputs_cache`]) and the values read from them
+/// so far: a read of an output already read in this state is one array load (issue 13, item 1:
+/// fmi2GetReal of every output ≤ 0.5 µs).
+#[derive(Debug, Default)]
+struct OutputCache {
+    outputs: Option<Outputs>,
+    /// `output_fields()[j].get` of `outputs`, NaN until first read (a non-finite output is
+    /// refused by the getter anyway, so it is simply computed again); empty after a change.
+    values: Vec<f64>,
+}
+
+impl OutputCache {
+    /// Hold `outputs` (or nothing); forgets every value read.
+    fn set(&mut self, outputs: Option<Outputs>) {
+        self.outputs = outputs;
+        self.values.clear();
+    }
+
+    fn is_none(&self) -> bool {
+        self.outputs.is_none()
+    }
+
+    /// Output `j` of the held outputs (which must be there).
+    #[inline]
+    fn value(&mut self, j: usize) -> f64 {
+        match self.values.get(j) {
+            Some(&v) if !v.is_nan() => v,
+            _ => self.compute(j),
+        }
+    }
+
+    /// The first read of output `j` in this state.
+    #[cold]
+    #[inline(never)]
+    fn compute(&mut self, j: usize) -> f64 {
+        let fields = output_fields();
+        if self.values.len() != fields.len() {
+            self.values.clear();
+            self.values.resize(fields.len(), f64::NAN);
+        }
+        let v = (fields[j].get)(self.outputs.as_ref().expect("outputs held"));
+        self.values[j] = v;
+        v
+    }
 }
 
 /// Warnings for the structural limits newly exceeded in `o` against `seen` (spin, axial,
@@ -457,7 +503,7 @@ impl HyperSpin {
                 )
                 .map_err(|e| e.to_string())?;
                 self.provisional = Some(sim);
-                self.outputs_cache = None;
+                self.outputs_cache.set(None);
             }
         }
         if self.outputs_cache.is_none() {
@@ -469,7 +515,7 @@ impl HyperSpin {
                     p
                 }
             };
-            self.outputs_cache = Some(sim.outputs());
+            self.outputs_cache.set(Some(sim.outputs()));
         }
         Ok(())
     }
@@ -487,7 +533,7 @@ impl Model for HyperSpin {
     }
 
     fn reset(&mut self) {
-        self.outputs_cache = None;
+        self.outputs_cache.set(None);
         // Keep the last simulator as a cache of derived data (the aerodynamic table).
         if let Some(sim) = self.sim.take() {
             self.provisional = Some(sim);
@@ -516,30 +562,30 @@ impl Model for HyperSpin {
     }
 
     fn get(&mut self, ctx: &mut Context, indices: &[usize], out: &mut [f64]) -> Result<(), String> {
-        let rows = table();
-        if indices
-            .iter()
-            .any(|&i| matches!(rows[i].access, Access::Output(_)))
-        {
-            self.ensure_outputs(ctx.start_time_s)?;
-        }
-        let outputs = self.outputs_cache.as_ref();
-        let derived = if indices
-            .iter()
-            .any(|&i| matches!(rows[i].access, Access::Derived(_)))
-        {
-            Some(self.params.derived().map_err(|e| e.to_string())?)
-        } else {
-            None
-        };
+        // One pass: the outputs made current and the derived parameters computed at the first
+        // value that needs them (the compact access table keeps the loop in a few cache lines).
+        let access = accesses();
+        let mut outputs_current = false;
+        let mut derived = None;
         for (&i, o) in indices.iter().zip(out.iter_mut()) {
-            *o = match rows[i].access {
+            *o = match access[i] {
                 Access::Parameter(j) => (parameter_fields()[j].field.get)(&self.params),
                 Access::Input(j) => (input_fields()[j].get)(&self.inputs),
-                Access::Output(j) => (output_fields()[j].get)(outputs.expect("above")),
-                Access::Derived(j) => (derived_fields()[j].get)(derived.as_ref().expect("above")),
+                Access::Output(j) => {
+                    if !outputs_current {
+                        self.ensure_outputs(ctx.start_time_s)?;
+                        outputs_current = true;
+                    }
+                    self.outputs_cache.value(j)
+                }
+                Access::Derived(j) => {
+                    if derived.is_none() {
+                        derived = Some(self.params.derived().map_err(|e| e.to_string())?);
+                    }
+                    (derived_fields()[j].get)(derived.as_ref().expect("just computed"))
+                }
                 Access::Time => self.sim.as_ref().map_or(ctx.start_time_s, |s| s.time_s()),
-                Access::Text(_) => return Err(format!("{} is a String", rows[i].var.name)),
+                Access::Text(_) => return Err(format!("{} is a String", table()[i].var.name)),
             };
         }
         Ok(())
@@ -569,7 +615,7 @@ impl Model for HyperSpin {
         indices: &[usize],
         values: &[&str],
     ) -> Result<(), String> {
-        self.outputs_cache = None;
+        self.outputs_cache.set(None);
         let rows = table();
         let mut params = self.params.clone();
         for (&i, &v) in indices.iter().zip(values) {
@@ -597,7 +643,7 @@ impl Model for HyperSpin {
     }
 
     fn set(&mut self, ctx: &mut Context, indices: &[usize], values: &[f64]) -> Result<(), String> {
-        self.outputs_cache = None;
+        self.outputs_cache.set(None);
         let rows = table();
         let mut params = self.params.clone();
         let mut inputs = self.inputs;
@@ -631,7 +677,7 @@ impl Model for HyperSpin {
     }
 
     fn exit_initialization(&mut self, ctx: &mut Context) -> Result<(), String> {
-        self.outputs_cache = None;
+        self.outputs_cache.set(None);
         let mut sim = Simulator::new_reusing(
             self.params.clone(),
             ctx.start_time_s,
@@ -693,7 +739,7 @@ impl Model for HyperSpin {
             m.inertia_kg_m2[2]
         ));
         self.sim = Some(sim);
-        self.outputs_cache = Some(outputs);
+        self.outputs_cache.set(Some(outputs));
         Ok(())
     }
 
@@ -703,7 +749,7 @@ impl Model for HyperSpin {
         _t_start_s: f64,
         t_end_s: f64,
     ) -> Result<StepOutcome, StepError> {
-        self.outputs_cache = None;
+        self.outputs_cache.set(None);
         let sim = self
             .sim
             .as_mut()
@@ -755,7 +801,7 @@ impl Model for HyperSpin {
                     }
                 }
                 self.table_seen = sides;
-                self.outputs_cache = Some(outputs);
+                self.outputs_cache.set(Some(outputs));
                 Ok(StepOutcome::Completed)
             }
             Ok(SimStep::Impact { time_s }) => {
@@ -833,7 +879,7 @@ impl Model for HyperSpin {
     }
 
     fn restore(&mut self, ctx: &mut Context, s: &HyperSpinState) -> Result<(), String> {
-        self.outputs_cache = None;
+        self.outputs_cache.set(None);
         let sim = match &s.run {
             Some(run) => {
                 let cache = self.sim.as_ref().or(self.provisional.as_ref());
@@ -873,7 +919,7 @@ impl Model for HyperSpin {
         self.sim = sim;
         self.params = s.params.clone();
         self.inputs = s.inputs;
-        self.outputs_cache = outputs;
+        self.outputs_cache.set(outputs);
         Ok(())
     }
 }

@@ -185,6 +185,12 @@ pub fn table() -> &'static [Row] {
     TABLE.get_or_init(build)
 }
 
+/// `table()[i].access` for every row: the part of the table a get reads, kept compact.
+pub fn accesses() -> &'static [Access] {
+    static ACCESS: OnceLock<Vec<Access>> = OnceLock::new();
+    ACCESS.get_or_init(|| table().iter().map(|r| r.access).collect())
+}
+
 /// The FMI 3.0 array outputs: the vectors of the interface as one `Float64` array each
 /// (`<Dimension>`), beside their scalar elements, which both FMUs keep under the same names
 /// and value references. Outputs only: an input array would be a second input for the same
