@@ -718,12 +718,13 @@ pub fn evaluate(cond: &ThermalCondition, opts: &ThermalOptions) -> ThermalState 
     let eps = opts.emissivity.clamp(0.0, 1.0);
     // No radiative heating without a bow shock or with the wall at or above the gas temperature.
     let radiating = !state.validity.subsonic && t_s > t_w;
-    if radiating {
-        state.q_radiative_low_w_m2 =
-            absorbed_radiative_flux_w_m2(RadiationModel::ThickLayerSlab, t_s, tau, eps);
-        state.q_radiative_high_w_m2 =
-            absorbed_radiative_flux_w_m2(RadiationModel::IsothermalSlab, t_s, tau, eps);
-    }
+    let absorbed = if radiating {
+        radiative::AbsorbedRadiativeFluxes::new(t_s, tau, eps)
+    } else {
+        radiative::AbsorbedRadiativeFluxes::default()
+    };
+    state.q_radiative_low_w_m2 = absorbed.thick_layer_slab;
+    state.q_radiative_high_w_m2 = absorbed.isothermal_slab;
     let thesis_model = opts.radiation_model == RadiationModel::Thesis;
     state.validity.optically_thin =
         opts.radiation && !state.validity.subsonic && thesis_model && tau < 1.0;
@@ -735,7 +736,7 @@ pub fn evaluate(cond: &ThermalCondition, opts: &ThermalOptions) -> ThermalState 
         if thesis_net {
             probstein_radiative_flux_w_m2(t_s, t_w, tau, eps)
         } else {
-            absorbed_radiative_flux_w_m2(opts.radiation_model, t_s, tau, eps)
+            absorbed.of(opts.radiation_model)
         }
     } else {
         0.0

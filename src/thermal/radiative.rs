@@ -209,18 +209,46 @@ pub fn absorbed_radiative_flux_w_m2(
     optical_depth: f64,
     emissivity: f64,
 ) -> f64 {
-    use super::RadiationModel as M;
-    let eps = emissivity.clamp(0.0, 1.0);
-    let tau = optical_depth.max(0.0);
-    if !(gas_temperature_k > 0.0 && tau.is_finite() && gas_temperature_k.is_finite()) {
-        return 0.0;
+    AbsorbedRadiativeFluxes::new(gas_temperature_k, optical_depth, emissivity).of(model)
+}
+
+/// [`absorbed_radiative_flux_w_m2`] for the three readings at once, W/m²: the slab factor
+/// 1 − 2E₃(τ) is evaluated once (the heating evaluates all three at every right-hand side: the
+/// selected one, and the lower and upper readings it reports).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AbsorbedRadiativeFluxes {
+    pub thesis: f64,
+    pub isothermal_slab: f64,
+    pub thick_layer_slab: f64,
+}
+
+impl AbsorbedRadiativeFluxes {
+    /// The fluxes at gas temperature T (K), optical depth τ and wall emissivity ε (same
+    /// clamping as [`absorbed_radiative_flux_w_m2`]).
+    pub fn new(gas_temperature_k: f64, optical_depth: f64, emissivity: f64) -> Self {
+        let eps = emissivity.clamp(0.0, 1.0);
+        let tau = optical_depth.max(0.0);
+        if !(gas_temperature_k > 0.0 && tau.is_finite() && gas_temperature_k.is_finite()) {
+            return Self::default();
+        }
+        let bb = blackbody_flux_w_m2(gas_temperature_k);
+        let slip = 1.0 / (1.0 + 0.75 * eps * tau);
+        let slab = slab_emission_factor(tau);
+        Self {
+            thesis: eps * bb * slip,
+            isothermal_slab: eps * bb * slab,
+            thick_layer_slab: eps * bb * slab * slip,
+        }
     }
-    let bb = blackbody_flux_w_m2(gas_temperature_k);
-    let slip = 1.0 / (1.0 + 0.75 * eps * tau);
-    match model {
-        M::Thesis => eps * bb * slip,
-        M::IsothermalSlab => eps * bb * slab_emission_factor(tau),
-        M::ThickLayerSlab => eps * bb * slab_emission_factor(tau) * slip,
+
+    /// The flux of one reading.
+    pub fn of(&self, model: super::RadiationModel) -> f64 {
+        use super::RadiationModel as M;
+        match model {
+            M::Thesis => self.thesis,
+            M::IsothermalSlab => self.isothermal_slab,
+            M::ThickLayerSlab => self.thick_layer_slab,
+        }
     }
 }
 
