@@ -217,10 +217,39 @@ pub struct Instance<M: Model> {
     resource_dir: Option<std::path::PathBuf>,
     log: Log,
     model: M,
-    /// Model indices of the value references of the current get (kept to reuse its allocation).
-    scratch: Vec<usize>,
+    /// The value references of the last get and their model indices: an importer reads the same
+    /// list at every step, which is then not resolved again (the table is static).
+    last_get: LastGet,
     /// The values of the current [`Instance::get_as`] (kept to reuse its allocation).
     values: Vec<f64>,
+}
+
+/// A value type of an FMI version's getters ([`Instance::get_as`]).
+pub trait ValueOut: Copy + 'static {
+    /// `out` as the core's `f64` values, when `Self` is `f64`.
+    fn as_core(out: &mut [Self]) -> Option<&mut [f64]> {
+        let _ = out;
+        None
+    }
+}
+
+impl ValueOut for f64 {
+    fn as_core(out: &mut [f64]) -> Option<&mut [f64]> {
+        Some(out)
+    }
+}
+impl ValueOut for i32 {}
+impl ValueOut for i64 {}
+impl ValueOut for bool {}
+
+/// The value references of the last [`Instance::get`] and what they resolved to.
+#[derive(Debug, Default)]
+struct LastGet {
+    /// `None` until a list resolved (or after one failed to).
+    base: Option<BaseType>,
+    vrs: Vec<u32>,
+    indices: Vec<usize>,
+    has_time: bool,
 }
 
 /// The model indices of `vrs` (each of base type `base`) appended to `out`; the error names
@@ -315,7 +344,7 @@ impl<M: Model> Instance<M> {
             resource_dir: None,
             log: Log::new(logging_on),
             model: M::new(),
-            scratch: Vec::new(),
+            last_get: LastGet::default(),
             values: Vec::new(),
         };
         if let Some(uri) = resource_location {
@@ -545,27 +574,44 @@ impl<M: Model> Instance<M> {
             if base == BaseType::String {
                 return err("String values are read with fmi2GetString");
             }
-            // The indices go into the instance's buffer (no allocation per call once it is
-            // large enough), which is put back below whatever the outcome.
-            let mut indices = std::mem::take(&mut self.scratch);
-            let resolved = resolve_into(M::info(), base, vrs, &mut indices);
-            let r = resolved.and_then(|()| self.get_resolved(&indices, out));
-            self.scratch = indices;
+            // The indices live in the instance's buffer (no allocation per call once it is large
+            // enough), which is put back below whatever the outcome.
+            let mut last = std::mem::take(&mut self.last_get);
+            if last.base != Some(base) || last.vrs != vrs {
+                let info = M::info();
+                last.base = None;
+                if let Err(e) = resolve_into(info, base, vrs, &mut last.indices) {
+                    self.last_get = last;
+                    return Err(e);
+                }
+                last.vrs.clear();
+                last.vrs.extend_from_slice(vrs);
+                last.base = Some(base);
+                last.has_time = last.indices.iter().any(|&i| info.is_independent(i));
+            }
+            let r = self.get_resolved(&last.indices, last.has_time, out);
+            self.last_get = last;
             r
         })();
         self.finish("fmi2Get", r)
     }
 
-    /// [`Instance::get`] converted by `conv` into `out` (an FMI version's value type), which is
-    /// written only when the status is OK or Warning; no allocation per call once the instance's
-    /// buffer is large enough.
-    pub fn get_as<T>(
+    /// [`Instance::get`] converted by `conv` into `out` (an FMI version's value type). The core's
+    /// own `f64` (fmi2Real, fmi3Float64) is read straight into `out`, which then holds undefined
+    /// values after an error (as FMI allows); other types go through the instance's buffer (no
+    /// allocation per call once it is large enough) and `out` is written only on OK or Warning.
+    pub fn get_as<T: ValueOut>(
         &mut self,
         base: BaseType,
         vrs: &[u32],
         out: &mut [T],
         conv: impl Fn(f64) -> T,
     ) -> Status {
+        if let Some(direct) = T::as_core(out) {
+            if direct.len() == vrs.len() {
+                return self.get(base, vrs, direct);
+            }
+        }
         let mut buf = std::mem::take(&mut self.values);
         buf.clear();
         buf.resize(vrs.len(), 0.0);
@@ -580,12 +626,13 @@ impl<M: Model> Instance<M> {
     }
 
     /// [`Instance::get`] after the value references were resolved to `indices`.
-    fn get_resolved(&mut self, indices: &[usize], out: &mut [f64]) -> Res {
+    /// `has_time`: one of them is the independent variable.
+    fn get_resolved(&mut self, indices: &[usize], has_time: bool, out: &mut [f64]) -> Res {
         {
             let info = M::info();
             let vars = &info.variables;
             let is_time = |i: usize| info.is_independent(i);
-            if !indices.iter().any(|&i| is_time(i)) {
+            if !has_time {
                 // The usual case: every value from the model, straight into `out`.
                 if !indices.is_empty() {
                     let (mut ctx, model) = self.context();

@@ -427,7 +427,7 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 ///
 /// # Safety
 /// See [`set_debug_logging`].
-pub unsafe fn get_values<M: Model, T: Copy>(
+pub unsafe fn get_values<M: Model, T: crate::core::ValueOut>(
     c: fmi2Component,
     func: &str,
     base: BaseType,

@@ -542,7 +542,7 @@ fn check_int_width<M: Model>(
 /// # Safety
 /// See [`set_debug_logging`].
 #[allow(clippy::too_many_arguments)]
-pub unsafe fn get_values<M: Model, T: Copy>(
+pub unsafe fn get_values<M: Model, T: crate::core::ValueOut>(
     c: fmi3Instance,
     func: &str,
     base: BaseType,
