@@ -691,8 +691,8 @@ fn sinc(a: f64) -> f64 {
 
 /// Magnus coefficients of `body` about the cg at `s_cg_m` (m behind the nose tip).
 ///
-/// Cheap (a few µs): one edge estimate and 16 Gauss points per segment. Finite for any α_t, p, and
-/// V ≥ 0. The cap carries the forebody (cone) loading with its local radius (Vaughn & Reis give no
+/// Cheap (≈ 0.5 µs): one edge estimate and 16 Gauss points per segment, no `pow` per point.
+/// Finite for any α_t, p, and V ≥ 0. The cap carries the forebody (cone) loading with its local radius (Vaughn & Reis give no
 /// separate sphere loading; its share is below 1e-4 for the baseline vehicle).
 pub fn magnus(
     body: &BodyShape,
