@@ -50,10 +50,10 @@ use crate::model::Model;
 
 const MAGIC: u64 = 0x464d_4947_4c55_4533; // "FMIGLUE3"
 
-/// Renames the FMI 2.0 function, argument and type names of the core's messages to FMI 3.0
-/// ones (`fmi2SetupExperiment` → `fmi3EnterInitializationMode`, `fmi2GetFMUstate` →
-/// `fmi3GetFMUState`, `fmi2Terminated` → `terminateSimulation`, …; any other `fmi2` prefix
-/// becomes `fmi3`). `func` is the FMI 3.0 function being called: the core's generic `fmi2Get`
+/// Renames the FMI 2.0 function, argument, type and state names of the core's messages to FMI
+/// 3.0 ones (`fmi2SetupExperiment` → `fmi3EnterInitializationMode`, `fmi2GetFMUstate` →
+/// `fmi3GetFMUState`, `fmi2Terminated` → `terminateSimulation`, state `StepComplete` →
+/// `StepMode`, …; any other `fmi2` prefix becomes `fmi3`). `func` is the FMI 3.0 function being called: the core's generic `fmi2Get`
 /// and `fmi2Set` become its name.
 pub fn fmi3_wording(func: &str, text: &str) -> String {
     const RENAMES: &[(&str, &str)] = &[
@@ -77,6 +77,12 @@ pub fn fmi3_wording(func: &str, text: &str) -> String {
         ("fmi2Integer", "fmi3Int32"),
         ("Real value reference", "Float64 value reference"),
         ("Integer value reference", "Int32 value reference"),
+        // The core's state names (FMI 2.0's) as FMI 3.0 names them (§4.3.3).
+        ("in state StepComplete", "in state StepMode"),
+        (
+            "in state StepFailed",
+            "in state StepMode (after a discarded step)",
+        ),
     ];
     let mut s = text.to_string();
     for (old, new) in RENAMES {
@@ -658,7 +664,9 @@ pub fn boolean_in(v: fmi3Boolean) -> f64 {
 }
 
 /// The get and set functions of a type without variables (Float32, Int8, …, Binary, Clock):
-/// fmi3OK for an empty list, otherwise fmi3Error naming the first value reference.
+/// fmi3OK for an empty list in a state where the getters (`set = false`) or setters
+/// (`set = true`) are allowed, otherwise fmi3Error: a value reference (naming the first), or
+/// `nValues` (`n_values`, absent for the Clock functions) other than 0 for an empty list.
 ///
 /// # Safety
 /// See [`set_debug_logging`].
@@ -666,15 +674,33 @@ pub unsafe fn no_variables_of_type<M: Model>(
     c: fmi3Instance,
     func: &str,
     type_name: &str,
+    set: bool,
     vr: *const fmi3ValueReference,
     nvr: usize,
+    n_values: Option<usize>,
 ) -> fmi3Status {
     with::<M, _>(c, func, |comp| {
         let Some(vrs) = slice(vr, nvr) else {
             return null_arg(comp, func, "valueReferences");
         };
         match vrs.first() {
-            None => comp.inst.check_call(Func::GetValues, func),
+            None => match n_values {
+                Some(nv) if nv != 0 => comp.inst.report(
+                    Status::Error,
+                    format!(
+                        "{func}: nValues = {nv} but nValueReferences = 0; {} has no {type_name} variables",
+                        M::info().model_name
+                    ),
+                ),
+                _ => comp.inst.check_call(
+                    if set {
+                        Func::SetValues
+                    } else {
+                        Func::GetValues
+                    },
+                    func,
+                ),
+            },
             Some(vr) => comp.inst.report(
                 Status::Error,
                 format!(
@@ -1180,9 +1206,17 @@ macro_rules! export_fmi3 {
                 nvr: usize,
                 _value_sizes: *mut usize,
                 _values: *mut fmi3Binary,
-                _n_values: usize,
+                n_values: usize,
             ) -> fmi3Status {
-                g::no_variables_of_type::<M>(instance, "fmi3GetBinary", "Binary", vr, nvr)
+                g::no_variables_of_type::<M>(
+                    instance,
+                    "fmi3GetBinary",
+                    "Binary",
+                    false,
+                    vr,
+                    nvr,
+                    Some(n_values),
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetBinary(
@@ -1191,9 +1225,17 @@ macro_rules! export_fmi3 {
                 nvr: usize,
                 _value_sizes: *const usize,
                 _values: *const fmi3Binary,
-                _n_values: usize,
+                n_values: usize,
             ) -> fmi3Status {
-                g::no_variables_of_type::<M>(instance, "fmi3SetBinary", "Binary", vr, nvr)
+                g::no_variables_of_type::<M>(
+                    instance,
+                    "fmi3SetBinary",
+                    "Binary",
+                    true,
+                    vr,
+                    nvr,
+                    Some(n_values),
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetClock(
@@ -1202,7 +1244,9 @@ macro_rules! export_fmi3 {
                 nvr: usize,
                 _values: *mut fmi3Clock,
             ) -> fmi3Status {
-                g::no_variables_of_type::<M>(instance, "fmi3GetClock", "Clock", vr, nvr)
+                g::no_variables_of_type::<M>(
+                    instance, "fmi3GetClock", "Clock", false, vr, nvr, None,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetClock(
@@ -1211,7 +1255,9 @@ macro_rules! export_fmi3 {
                 nvr: usize,
                 _values: *const fmi3Clock,
             ) -> fmi3Status {
-                g::no_variables_of_type::<M>(instance, "fmi3SetClock", "Clock", vr, nvr)
+                g::no_variables_of_type::<M>(
+                    instance, "fmi3SetClock", "Clock", true, vr, nvr, None,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(
@@ -1455,9 +1501,11 @@ macro_rules! __fmi3_no_type {
             vr: *const fmi3ValueReference,
             nvr: usize,
             _values: *mut $t,
-            _n_values: usize,
+            n_values: usize,
         ) -> fmi3Status {
-            g::no_variables_of_type::<M>(instance, stringify!($name), $type_name, vr, nvr)
+            g::no_variables_of_type::<M>(
+                instance, stringify!($name), $type_name, false, vr, nvr, Some(n_values),
+            )
         }
         const _: $ty_check = Some($name);
     };
@@ -1468,9 +1516,11 @@ macro_rules! __fmi3_no_type {
             vr: *const fmi3ValueReference,
             nvr: usize,
             _values: *const $t,
-            _n_values: usize,
+            n_values: usize,
         ) -> fmi3Status {
-            g::no_variables_of_type::<M>(instance, stringify!($name), $type_name, vr, nvr)
+            g::no_variables_of_type::<M>(
+                instance, stringify!($name), $type_name, true, vr, nvr, Some(n_values),
+            )
         }
         const _: $ty_check = Some($name);
     };
@@ -1644,6 +1694,49 @@ mod tests {
                 last_error(),
                 "fmi3DoStep: argument eventHandlingNeeded is NULL"
             );
+            // A type without variables (fmi3-fuzz seed 5): nValues must be 0 for an empty
+            // list, and the setters follow the setters' state rule (none in the error state).
+            let none: [u32; 0] = [];
+            let no_vars = |func: &str, set: bool, nv: usize| {
+                no_variables_of_type::<TextModel>(
+                    c,
+                    func,
+                    "UInt32",
+                    set,
+                    none.as_ptr(),
+                    0,
+                    Some(nv),
+                )
+            };
+            assert_eq!(reset::<TextModel>(c), ok);
+            assert_eq!(
+                no_vars("fmi3GetUInt32", false, 0),
+                err,
+                "no gets before initialization"
+            );
+            assert_eq!(reset::<TextModel>(c), ok);
+            assert_eq!(
+                enter_initialization_mode::<TextModel>(c, false, 0.0, 0.0, false, 0.0),
+                ok
+            );
+            assert_eq!(no_vars("fmi3GetUInt32", false, 0), ok);
+            assert_eq!(no_vars("fmi3SetUInt32", true, 0), ok);
+            assert_eq!(no_vars("fmi3GetUInt32", false, 1), err);
+            assert!(
+                last_error().contains("nValues = 1 but nValueReferences = 0"),
+                "{}",
+                last_error()
+            );
+            assert_eq!(
+                no_vars("fmi3GetUInt32", false, 0),
+                ok,
+                "gets in the error state"
+            );
+            assert_eq!(
+                no_vars("fmi3SetUInt32", true, 0),
+                err,
+                "no sets in the error state"
+            );
             free_instance::<TextModel>(c);
         }
     }
@@ -1713,6 +1806,13 @@ mod tests {
                 "fmi2SetFMUstate: FMUstate is not a live FMU state"
             ),
             "fmi3SetFMUState: FMUState is not a live FMU state"
+        );
+        assert_eq!(
+            fmi3_wording(
+                "fmi3ExitInitializationMode",
+                "illegal call sequence: fmi2ExitInitializationMode is not allowed in state StepComplete"
+            ),
+            "illegal call sequence: fmi3ExitInitializationMode is not allowed in state StepMode"
         );
     }
 }

@@ -237,6 +237,21 @@ pub fn unpack_fmu(
     fmu: &std::path::Path,
     dir: &std::path::Path,
 ) -> Result<(std::path::PathBuf, String), String> {
+    let xml = unzip_fmu(fmu, dir)?;
+    let md = crate::md::ModelDescription::parse(&xml)?;
+    let so = dir
+        .join("binaries")
+        .join("linux64")
+        .join(format!("{}.so", md.model_identifier));
+    if !so.exists() {
+        return Err(format!("{} is not in the FMU", so.display()));
+    }
+    Ok((so, xml))
+}
+
+/// Unzip an FMU (any FMI version) into `dir` with the system `unzip`; returns the text of its
+/// `modelDescription.xml`.
+pub fn unzip_fmu(fmu: &std::path::Path, dir: &std::path::Path) -> Result<String, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let out = std::process::Command::new("unzip")
         .arg("-q")
@@ -253,17 +268,8 @@ pub fn unpack_fmu(
             String::from_utf8_lossy(&out.stderr)
         ));
     }
-    let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
-        .map_err(|e| format!("modelDescription.xml: {e}"))?;
-    let md = crate::md::ModelDescription::parse(&xml)?;
-    let so = dir
-        .join("binaries")
-        .join("linux64")
-        .join(format!("{}.so", md.model_identifier));
-    if !so.exists() {
-        return Err(format!("{} is not in the FMU", so.display()));
-    }
-    Ok((so, xml))
+    std::fs::read_to_string(dir.join("modelDescription.xml"))
+        .map_err(|e| format!("modelDescription.xml: {e}"))
 }
 
 /// A fresh temporary directory.

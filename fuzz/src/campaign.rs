@@ -13,6 +13,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 use crate::api::Api;
@@ -21,16 +22,17 @@ use crate::gen::Gen;
 use crate::md::ModelDescription;
 use crate::ops::Op;
 
-/// What a sequence runs.
+/// What a sequence runs (`O` is the operation type of the fuzzer: FMI 2.0 [`Op`] by default).
 #[derive(Debug, Clone)]
-pub enum Source {
+pub enum Source<O = Op> {
     Seed(u64),
-    Script(Vec<Op>),
+    Script(Vec<O>),
 }
 
 /// The result of one sequence.
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
-pub struct SeqResult {
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(bound(serialize = "O: Serialize", deserialize = "O: DeserializeOwned"))]
+pub struct SeqResult<O = Op> {
     pub label: String,
     pub calls: usize,
     pub ops: usize,
@@ -39,8 +41,63 @@ pub struct SeqResult {
     pub by_function: BTreeMap<String, u64>,
     pub by_status: [u64; 6],
     pub violations: Vec<Violation>,
-    pub script: Option<Vec<Op>>,
+    pub script: Option<Vec<O>>,
     pub wall_ms: f64,
+}
+
+impl<O> Default for SeqResult<O> {
+    fn default() -> Self {
+        Self {
+            label: String::new(),
+            calls: 0,
+            ops: 0,
+            skipped: 0,
+            two_instances: false,
+            by_function: BTreeMap::new(),
+            by_status: [0; 6],
+            violations: Vec::new(),
+            script: None,
+            wall_ms: 0.0,
+        }
+    }
+}
+
+/// What runs one sequence in a forked child: the version-specific part of a fuzzer (the
+/// campaign machinery here is version-neutral). The child reports progress on `progress_fd`
+/// with the lines `P <call> <bound ms> <op> <function>` before and `D` after every FMI call,
+/// and, when `record` is set, `O <operation as JSON>` before each operation.
+pub trait Runner {
+    type Op: Clone + Serialize + DeserializeOwned;
+    fn run(
+        &self,
+        source: &Source<Self::Op>,
+        max_calls: usize,
+        record: bool,
+        verbose: bool,
+        progress_fd: Option<i32>,
+    ) -> Result<SeqResult<Self::Op>, String>;
+}
+
+/// The FMI 2.0 runner: [`run_sequence`] with `cfg` (its `verbose` set per sequence).
+pub struct Fmi2Runner<'a> {
+    pub target: &'a Target,
+    pub cfg: &'a Config,
+}
+
+impl Runner for Fmi2Runner<'_> {
+    type Op = Op;
+    fn run(
+        &self,
+        source: &Source,
+        max_calls: usize,
+        record: bool,
+        verbose: bool,
+        progress_fd: Option<i32>,
+    ) -> Result<SeqResult, String> {
+        let mut cfg = self.cfg.clone();
+        cfg.verbose = verbose;
+        run_sequence(self.target, &cfg, source, max_calls, record, progress_fd)
+    }
 }
 
 /// Everything a child needs.
@@ -148,7 +205,7 @@ impl Default for Limits {
     }
 }
 
-struct Child {
+struct Child<O> {
     pid: libc::pid_t,
     label: String,
     res_fd: i32,
@@ -159,10 +216,10 @@ struct Child {
     cap_eof: bool,
     deadline: Instant,
     in_call: Option<(usize, String, u64, usize)>,
-    ops: Vec<Op>,
+    ops: Vec<O>,
     killed: Option<String>,
     started: Instant,
-    result: Option<SeqResult>,
+    result: Option<SeqResult<O>>,
     harness_error: Option<String>,
 }
 
@@ -174,7 +231,8 @@ fn pipe() -> (i32, i32) {
     (fds[0], fds[1])
 }
 
-fn write_all(fd: i32, b: &[u8]) {
+/// Write all of `b` to `fd` (a pipe; errors end the write).
+pub fn write_all(fd: i32, b: &[u8]) {
     let mut off = 0;
     while off < b.len() {
         // SAFETY: writing from a live slice.
@@ -187,17 +245,15 @@ fn write_all(fd: i32, b: &[u8]) {
 }
 
 /// Fork a child that runs `source`; returns its bookkeeping.
-#[allow(clippy::too_many_arguments)]
-fn spawn(
-    target: &Target,
-    cfg: &Config,
-    source: &Source,
+fn spawn<R: Runner>(
+    runner: &R,
+    source: &Source<R::Op>,
     label: String,
     max_calls: usize,
     record: bool,
     verbose: bool,
     limits: &Limits,
-) -> Child {
+) -> Child<R::Op> {
     let (res_r, res_w) = pipe();
     let (cap_r, cap_w) = pipe();
     let _ = std::io::stdout().flush();
@@ -219,9 +275,7 @@ fn spawn(
             write_all(res_w, msg.as_bytes());
             unsafe { libc::_exit(3) };
         }));
-        let mut cfg = cfg.clone();
-        cfg.verbose = verbose;
-        let line = match run_sequence(target, &cfg, source, max_calls, record, Some(res_w)) {
+        let line = match runner.run(source, max_calls, record, verbose, Some(res_w)) {
             Ok(r) => format!("R {}\n", serde_json::to_string(&r).expect("plain data")),
             Err(e) => format!("E {}\n", e.replace('\n', " ")),
         };
@@ -263,7 +317,7 @@ fn read_some(fd: i32, buf: &mut Vec<u8>) -> bool {
     true
 }
 
-impl Child {
+impl<O: Clone + Serialize + DeserializeOwned> Child<O> {
     fn handle_lines(&mut self, limits: &Limits) {
         while let Some(nl) = self.res_buf.iter().position(|&b| b == b'\n') {
             let line: Vec<u8> = self.res_buf.drain(..=nl).collect();
@@ -287,11 +341,11 @@ impl Child {
                         Instant::now() + Duration::from_secs_f64(limits.between_calls_ms / 1e3);
                 }
                 "O" => {
-                    if let Ok(op) = serde_json::from_str::<Op>(rest) {
+                    if let Ok(op) = serde_json::from_str::<O>(rest) {
                         self.ops.push(op);
                     }
                 }
-                "R" => match serde_json::from_str::<SeqResult>(rest) {
+                "R" => match serde_json::from_str::<SeqResult<O>>(rest) {
                     Ok(r) => self.result = Some(r),
                     Err(e) => self.harness_error = Some(format!("unreadable result: {e}")),
                 },
@@ -302,7 +356,7 @@ impl Child {
     }
 
     /// Wait for the child and turn everything into a result.
-    fn finish(mut self) -> SeqResult {
+    fn finish(mut self) -> SeqResult<O> {
         let mut status = 0;
         // SAFETY: waiting for our own child.
         unsafe {
@@ -367,8 +421,8 @@ impl Child {
     }
 }
 
-/// Run sequences with up to `jobs` children at a time; `on_done` gets each result in the order
-/// the sources were given.
+/// Run FMI 2.0 sequences with up to `jobs` children at a time; `on_done` gets each result in
+/// the order the sources were given.
 #[allow(clippy::too_many_arguments)]
 pub fn run_many(
     target: &Target,
@@ -379,11 +433,36 @@ pub fn run_many(
     record: bool,
     verbose: bool,
     jobs: usize,
-    mut on_done: impl FnMut(usize, SeqResult),
+    on_done: impl FnMut(usize, SeqResult),
+) {
+    run_many_with(
+        &Fmi2Runner { target, cfg },
+        limits,
+        sources,
+        max_calls,
+        record,
+        verbose,
+        jobs,
+        on_done,
+    )
+}
+
+/// Run sequences of any [`Runner`] with up to `jobs` children at a time; `on_done` gets each
+/// result in the order the sources were given.
+#[allow(clippy::too_many_arguments)]
+pub fn run_many_with<R: Runner>(
+    runner: &R,
+    limits: &Limits,
+    sources: &[(String, Source<R::Op>)],
+    max_calls: usize,
+    record: bool,
+    verbose: bool,
+    jobs: usize,
+    mut on_done: impl FnMut(usize, SeqResult<R::Op>),
 ) {
     let mut next = 0;
-    let mut running: Vec<(usize, Child)> = Vec::new();
-    let mut done: BTreeMap<usize, SeqResult> = BTreeMap::new();
+    let mut running: Vec<(usize, Child<R::Op>)> = Vec::new();
+    let mut done: BTreeMap<usize, SeqResult<R::Op>> = BTreeMap::new();
     let mut emitted = 0;
     while next < sources.len() || !running.is_empty() {
         while running.len() < jobs.max(1) && next < sources.len() {
@@ -391,8 +470,7 @@ pub fn run_many(
             running.push((
                 next,
                 spawn(
-                    target,
-                    cfg,
+                    runner,
                     src,
                     label.clone(),
                     max_calls,
@@ -484,7 +562,7 @@ pub struct Totals {
 }
 
 impl Totals {
-    pub fn add(&mut self, r: &SeqResult) {
+    pub fn add<O>(&mut self, r: &SeqResult<O>) {
         self.sequences += 1;
         self.calls += r.calls;
         self.skipped += r.skipped;
@@ -522,14 +600,9 @@ impl Totals {
     }
 }
 
-/// Where the child gets its FMU: unpack once into a temporary directory.
-pub fn prepare(fmu: &Path) -> Result<(Target, PathBuf), String> {
-    let dir = crate::api::temp_dir("fmi2-fuzz");
-    let (so, xml) = crate::api::unpack_fmu(fmu, &dir)?;
-    let md = ModelDescription::parse(&xml)?;
-    let res = dir.join("resources");
-    let resource_uri = format!("file://{}", res.display()).replace(' ', "%20");
-    let mut resource_files: Vec<String> = std::fs::read_dir(&res)
+/// The names of the files in a directory (sorted; none if it cannot be read).
+pub fn file_names(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
         .map(|d| {
             d.filter_map(|e| e.ok())
                 .filter(|e| e.path().is_file())
@@ -537,7 +610,18 @@ pub fn prepare(fmu: &Path) -> Result<(Target, PathBuf), String> {
                 .collect()
         })
         .unwrap_or_default();
-    resource_files.sort();
+    names.sort();
+    names
+}
+
+/// Where the child gets its FMU: unpack once into a temporary directory.
+pub fn prepare(fmu: &Path) -> Result<(Target, PathBuf), String> {
+    let dir = crate::api::temp_dir("fmi2-fuzz");
+    let (so, xml) = crate::api::unpack_fmu(fmu, &dir)?;
+    let md = ModelDescription::parse(&xml)?;
+    let res = dir.join("resources");
+    let resource_uri = format!("file://{}", res.display()).replace(' ', "%20");
+    let resource_files = file_names(&res);
     Ok((
         Target {
             so,

@@ -1,7 +1,8 @@
 //! # hyperspin-fuzz
 //!
-//! Tools that exercise a packaged FMI 2.0 Co-Simulation FMU through its C ABI, as an importer
-//! does (dlopen, the 34 `fmi2*` functions, a logger callback), to find defects of the FMU:
+//! Tools that exercise a packaged FMI 2.0 or FMI 3.0 Co-Simulation FMU through its C ABI, as an
+//! importer does (dlopen, the 34 `fmi2*` or the 75 `fmi3*` functions, a logger callback), to
+//! find defects of the FMU:
 //!
 //! * `fmi2-fuzz`: a call-sequence fuzzer. Each seed is one sequence (fmi2Instantiate, sometimes
 //!   with bad arguments, then a random walk over all 34 functions, biased toward the legal calls
@@ -10,8 +11,12 @@
 //! * `fmi2-drive`: a fixed, legal session (every String parameter set to its start value and
 //!   every String read back, 2 s of flight, an FMU-state round trip, every Real)
 //!   for memory checking under valgrind (`./fmu-build memcheck`).
+//! * `fmi3-fuzz`: the FMI 3.0 call-sequence fuzzer, with an FMI 3.0 state-machine oracle; its
+//!   oracle is documented in [`fmi3`]. It shares the version-neutral parts: the fork/watchdog/
+//!   pipe machinery and the statistics of [`campaign`] (through [`campaign::Runner`]), the
+//!   result and violation types, the XML tag reader of [`md`] and the argument kinds of [`ops`].
 //!
-//! ## The oracle
+//! ## The oracle (FMI 2.0)
 //!
 //! A model of the FMI 2.0 CS state machine per instance (Instantiated, InitializationMode,
 //! StepComplete, StepFailed, Terminated, Error, Fatal) gives each call an expectation:
@@ -77,6 +82,7 @@
 pub mod api;
 pub mod campaign;
 pub mod exec;
+pub mod fmi3;
 pub mod gen;
 pub mod md;
 pub mod ops;

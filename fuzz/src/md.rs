@@ -217,22 +217,24 @@ impl ModelDescription {
     }
 }
 
+/// What kind of tag the reader found (shared with the FMI 3.0 reader, [`crate::fmi3::md`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum TagKind {
+pub enum TagKind {
     Open,
     Close,
     Empty,
 }
 
+/// One XML tag with its attributes (entities decoded).
 #[derive(Debug)]
-struct Tag {
-    name: String,
-    kind: TagKind,
-    attrs: Vec<(String, String)>,
+pub struct Tag {
+    pub name: String,
+    pub kind: TagKind,
+    pub attrs: Vec<(String, String)>,
 }
 
 impl Tag {
-    fn attr(&self, k: &str) -> Option<String> {
+    pub fn attr(&self, k: &str) -> Option<String> {
         self.attrs
             .iter()
             .find(|(n, _)| n == k)
@@ -275,7 +277,8 @@ fn decode_entities(s: &str) -> String {
     out
 }
 
-fn tags(xml: &str) -> Result<Vec<Tag>, String> {
+/// The tags of an XML document in order (comments and declarations skipped).
+pub fn tags(xml: &str) -> Result<Vec<Tag>, String> {
     let mut out = Vec::new();
     let mut rest = xml;
     while let Some(i) = rest.find('<') {

@@ -208,7 +208,7 @@ def test_fixed_parameter_after_initialization_and_wrong_time(md3, unzipped3):
     s.exitInitializationMode()
     with pytest.raises(FMICallException):
         s.setFloat64([_vr(md3, "vehicle.mass")], [10.0])
-    assert "vehicle.mass (fixed parameter) cannot be set in state StepComplete" in log.errors()
+    assert "vehicle.mass (fixed parameter) cannot be set in state StepMode" in log.errors()
     s.reset()
     s.enterInitializationMode(startTime=0.0)
     s.exitInitializationMode()
