@@ -194,7 +194,10 @@ class Slave:
     ``visible``        (default False)                  ``instantiate`` (default True)
 
     All FMI methods return the raw ``fmi2Status`` int; getters return ``(status, values)``.
+    ``slave3.Slave3`` is the same for the FMI 3.0 FMU.
     """
+
+    fmi_version = "2.0"
 
     def __init__(
         self,

@@ -3,7 +3,12 @@ says what was wrong (variable, value, allowed range; or function and state), and
 or is cleanly in the error state, from which fmi2Reset brings it back.
 
 All calls go through ``hyperspin_validation.slave.Slave`` (fmpy's FMU2Slave binary loading, raw status
-codes, captured log). Out-of-range switch values are sent as raw integers on purpose.
+codes, captured log) and, for the FMI 3.0 FMU, ``hyperspin_validation.slave3.Slave3`` (the same methods
+over the FMI 3.0 C API): every test that does not call an FMI 2.0-only function runs against both FMUs
+(``[fmi2]`` / ``[fmi3]``). The FMI 2.0-only ones (fmi2SetupExperiment, fmuType, the status queries, the
+``"%s"`` format, raw-pointer calls with FMI 2.0 prototypes) skip for FMI 3.0, whose C API
+``fmi3-fuzz`` (``./fmu-build fuzz3``) and ``test_fmi3.py`` check. Out-of-range switch values are sent
+as raw integers on purpose.
 """
 
 from __future__ import annotations
@@ -16,6 +21,7 @@ from ctypes import c_double, c_int, c_uint
 import numpy as np
 import pytest
 
+from hyperspin_validation.slave3 import Slave3
 from hyperspin_validation.slave import (
     DISCARD,
     ERROR,
@@ -45,6 +51,62 @@ _STATES = (
     "instantiated", "initializationmode", "initialisationmode", "stepcomplete", "stepfailed", "stepcanceled",
     "terminated", "errorstate", "error state", "initialized", "initialised", "state",
 )  # fmt: skip
+
+
+# ------------------------------------------------------------------------------------------ fixtures
+
+
+@pytest.fixture(params=["2.0", "3.0"], ids=["fmi2", "fmi3"])
+def fmi_version(request) -> str:
+    return request.param
+
+
+@pytest.fixture(scope="module")
+def fmi3_fmu(fmu_path, tmp_path_factory):
+    """(extracted FMI 3.0 FMU, its model description): ``$HYPERSPIN_FMU3``, else
+    ``HyperSpin-fmi3.fmu`` beside the FMI 2.0 FMU."""
+    import os
+    from pathlib import Path
+
+    import fmpy
+
+    path = Path(os.environ.get("HYPERSPIN_FMU3") or fmu_path.with_name(fmu_path.stem + "-fmi3.fmu"))
+    if not path.exists():
+        pytest.fail(f"FMI 3.0 FMU not found: {path} (build it with ./fmu-build build)", pytrace=False)
+    unzipped = fmpy.extract(str(path), unzipdir=str(tmp_path_factory.mktemp("HyperSpin_fmi3_misuse")))
+    return unzipped, fmpy.read_model_description(str(path))
+
+
+@pytest.fixture
+def make_slave(fmi_version, request):
+    """``make_slave(**kwargs)`` for the FMU of ``fmi_version`` (``Slave`` or ``Slave3``)."""
+    if fmi_version == "2.0":
+        cls, args = Slave, (request.getfixturevalue("extracted_fmu"), request.getfixturevalue("model_description"))
+    else:
+        cls, args = Slave3, request.getfixturevalue("fmi3_fmu")
+    made: list = []
+
+    def factory(**kwargs):
+        s = cls(*args, **kwargs)
+        made.append(s)
+        return s
+
+    yield factory
+    for s in reversed(made):
+        s.free()
+
+
+@pytest.fixture
+def slave(make_slave):
+    s = make_slave()
+    if s.component is None:
+        pytest.fail(f"instantiation returned NULL; FMU log:\n{s.log_text()}")
+    return s
+
+
+def fmi2_only(fmi_version: str, what: str) -> None:
+    if fmi_version != "2.0":
+        pytest.skip(f"FMI 2.0 C API only ({what}); the FMI 3.0 counterparts: fmi3-fuzz and test_fmi3.py")
 
 
 # ------------------------------------------------------------------------------------------ helpers
@@ -214,7 +276,8 @@ def test_do_step_before_initialization(slave, real_outputs):
     assert_recoverable(slave, slave.setup_experiment, real_outputs)
 
 
-def test_setup_experiment_after_initialization(slave, real_outputs):
+def test_setup_experiment_after_initialization(slave, real_outputs, fmi_version):
+    fmi2_only(fmi_version, "fmi2SetupExperiment")
     initialized(slave)
     n = len(slave.log)
     st = slave.setup_experiment(None, 0.0, None)
@@ -296,7 +359,8 @@ _ARRAY_VARS = {  # name, a legal value (the contract's default)
 
 @pytest.mark.parametrize("null_arg", ["vr", "value"])
 @pytest.mark.parametrize("func", sorted(_ARRAY_FUNCS))
-def test_null_array_with_nonzero_count(slave, real_outputs, func, null_arg):
+def test_null_array_with_nonzero_count(slave, real_outputs, func, null_arg, fmi_version):
+    fmi2_only(fmi_version, "raw calls with FMI 2.0 prototypes")
     name, legal_value = _ARRAY_VARS[func]
     var = slave.vars[name]
     setter = func.startswith("fmi2Set")
@@ -318,7 +382,8 @@ def test_null_array_with_nonzero_count(slave, real_outputs, func, null_arg):
 
 
 @pytest.mark.parametrize("func", sorted(_ARRAY_FUNCS))
-def test_null_arrays_with_zero_count_are_legal(slave, func):
+def test_null_arrays_with_zero_count_are_legal(slave, func, fmi_version):
+    fmi2_only(fmi_version, "raw calls with FMI 2.0 prototypes")
     initialized(slave)
     st = slave.raw(func)(slave.component, None, 0, None)
     assert st == OK, f"{func}(nvr=0, NULL, NULL) returned {status_name(st)}; log:\n{slave.log_text()}"
@@ -337,13 +402,15 @@ def test_null_arrays_with_zero_count_are_legal(slave, func):
         ("fmi2SetReal", ((c_uint * 1)(0), 1, (c_double * 1)())),
     ],
 )
-def test_null_instance_pointer(make_slave, func, args):
+def test_null_instance_pointer(make_slave, func, args, fmi_version):
+    fmi2_only(fmi_version, "raw calls with FMI 2.0 prototypes")
     s = make_slave(instantiate=False)
     st = s.raw(func)(None, *args)
     assert st == ERROR, f"{func}(NULL, ...) returned {status_name(st)}"
 
 
-def test_null_instance_free_and_state_functions_do_not_crash(make_slave):
+def test_null_instance_free_and_state_functions_do_not_crash(make_slave, fmi_version):
+    fmi2_only(fmi_version, "raw calls with FMI 2.0 prototypes")
     s = make_slave(instantiate=False)
     s.raw("fmi2FreeInstance")(None)  # must simply return
     from ctypes import byref, c_void_p
@@ -353,27 +420,30 @@ def test_null_instance_free_and_state_functions_do_not_crash(make_slave):
     assert s.raw("fmi2SetFMUstate")(None, None) == ERROR
 
 
-def test_wrong_guid_returns_null_and_logs(make_slave):
+def test_wrong_guid_returns_null_and_logs(make_slave, fmi_version):
     s = make_slave(guid="{00000000-0000-0000-0000-000000000000}")
-    assert s.component is None, "fmi2Instantiate accepted a wrong GUID"
-    s.assert_logged(ERROR, "guid")
+    assert s.component is None, "instantiation accepted a wrong GUID / instantiationToken"
+    s.assert_logged(ERROR, "guid" if fmi_version == "2.0" else "instantiationToken")
 
 
-def test_wrong_fmu_type_returns_null_and_logs(make_slave):
+def test_wrong_fmu_type_returns_null_and_logs(make_slave, fmi_version):
+    fmi2_only(fmi_version, "fmuType")
     s = make_slave(fmu_type=fmi2ModelExchange)
     assert s.component is None, "fmi2Instantiate accepted fmuType=fmi2ModelExchange"
     msg = errors_since(s, 0)
     assert re.search(r"model ?exchange|fmuType|co-?simulation", msg, re.I), msg
 
 
-def test_invalid_fmu_type_value_returns_null(make_slave):
+def test_invalid_fmu_type_value_returns_null(make_slave, fmi_version):
+    fmi2_only(fmi_version, "fmuType")
     s = make_slave(fmu_type=42)
     assert s.component is None
     errors_since(s, 0)
 
 
 @pytest.mark.parametrize("resource", ["file:///tmp/does%20not/exist", "file:/tmp/x", "file:////tmp/x"])
-def test_resource_location_variants_accepted(make_slave, resource):
+def test_resource_location_variants_accepted(make_slave, resource, fmi_version):
+    fmi2_only(fmi_version, "fmuResourceLocation URIs")
     s = make_slave(resource_location=resource)
     assert s.component is not None, s.log_text()
 
@@ -519,8 +589,9 @@ def test_two_instances_in_two_threads_match_sequential(make_slave, real_outputs)
 # ------------------------------------------------------------------------------------------ logging
 
 
-def test_log_calls_use_percent_s_format_and_declared_categories(make_slave, model_description):
-    """Every logger call passes the format "%s" (so '%' in a message is harmless) and a declared category."""
+def test_log_calls_use_percent_s_format_and_declared_categories(make_slave, model_description, fmi_version):
+    """Every logger call passes the format "%s" (so '%' in a message is harmless; FMI 2.0: FMI 3.0's
+    logger has no format) and a category declared in <LogCategories> (both FMUs declare the same)."""
     declared = {c.name if hasattr(c, "name") else c for c in (model_description.logCategories or [])}
     s = make_slave()
     s.initialize()
@@ -532,12 +603,14 @@ def test_log_calls_use_percent_s_format_and_declared_categories(make_slave, mode
     bad = make_slave(guid="wrong")  # logged from fmi2Instantiate
     records = s.log + bad.log
     assert records, "nothing was logged"
-    assert all(r.fmt == "%s" for r in records), [r.fmt for r in records if r.fmt != "%s"]
+    if fmi_version == "2.0":
+        assert all(r.fmt == "%s" for r in records), [r.fmt for r in records if r.fmt != "%s"]
     undeclared = {r.category for r in records} - declared
     assert not undeclared, f"categories not in <LogCategories>: {undeclared} (declared: {declared})"
 
 
-def test_status_queries_that_cannot_be_answered_return_discard(make_slave):
+def test_status_queries_that_cannot_be_answered_return_discard(make_slave, fmi_version):
+    fmi2_only(fmi_version, "fmi2Get*Status")
     """FMI 2.0 CS (fmi2GetXXXStatus): a slave that cannot provide the status returns fmi2Discard.
     fmi2GetStatus and fmi2GetStringStatus are defined only after fmi2Pending (never returned),
     FMI 2.0 defines no Integer status, and only fmi2LastSuccessfulTime / fmi2Terminated have Real /
