@@ -211,6 +211,11 @@ pub struct Evaluation {
     /// Applied control force and moment after limits and lag, control frame, N and N·m.
     pub control_force_n: Vector3<f64>,
     pub control_moment_nm: Vector3<f64>,
+    /// The nose heating behind the ablation rates (None when not ablating or for a sharp
+    /// nose: [`RigidBody::heating`] then gives it), and the sidewall heating (None with
+    /// `thermal.sidewall` off), so that the outputs need not evaluate them again.
+    pub heating: Option<ThermalState>,
+    pub sidewall: Option<thermal::sidewall::SidewallState>,
 }
 
 /// Quantities derived from a state, shared by the right-hand side and the outputs.
@@ -539,16 +544,20 @@ impl RigidBody {
         dy.fixed_rows_mut::<3>(idx::OMEGA).copy_from(&omega_dot);
         // The body's roll angle relative to the non-rolling frame.
         dy[idx::SPIN] = if self.point_mass { 0.0 } else { omega.x };
-        if self.ablating {
-            if let Some(h) = self.heating(k, y) {
-                dy[idx::NOSE_RADIUS] = h.nose_radius_rate_m_s;
-                dy[idx::MASS_LOST_CONVECTIVE] = h.mass_loss_rate_convective_kg_s;
-                dy[idx::MASS_LOST_RADIATIVE] = h.mass_loss_rate_radiative_kg_s;
-                dy[idx::HEAT_CONVECTIVE] = h.heat_rate_convective_w;
-                dy[idx::HEAT_RADIATIVE] = h.heat_rate_radiative_w;
-            }
+        let heating = if self.ablating {
+            self.heating(k, y)
+        } else {
+            None
+        };
+        if let Some(h) = &heating {
+            dy[idx::NOSE_RADIUS] = h.nose_radius_rate_m_s;
+            dy[idx::MASS_LOST_CONVECTIVE] = h.mass_loss_rate_convective_kg_s;
+            dy[idx::MASS_LOST_RADIATIVE] = h.mass_loss_rate_radiative_kg_s;
+            dy[idx::HEAT_CONVECTIVE] = h.heat_rate_convective_w;
+            dy[idx::HEAT_RADIATIVE] = h.heat_rate_radiative_w;
         }
-        if let Some(s) = self.sidewall_heating(k, loads) {
+        let sidewall = self.sidewall_heating(k, loads);
+        if let Some(s) = &sidewall {
             dy[idx::HEAT_SIDEWALL] = s.boundary_layer.net_heat_rate_w;
             dy[idx::MASS_LOST_SIDEWALL] = s.mass_loss_rate_kg_s;
         }
@@ -602,6 +611,8 @@ impl RigidBody {
             omega_dot_f_rad_s2: omega_dot,
             control_force_n: f_ctl,
             control_moment_nm: m_ctl,
+            heating,
+            sidewall,
         }
     }
 }

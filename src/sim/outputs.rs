@@ -287,13 +287,17 @@ pub fn compute(
         aero_force_body_n: f_b.into(),
         aero_moment_body_nm: m_b.into(),
         coefficients,
-        heating: body.heating(&k, y).unwrap_or_default(),
+        // The right-hand side's own heating evaluations where it made them (the same values).
+        heating: ev
+            .heating
+            .or_else(|| body.heating(&k, y))
+            .unwrap_or_default(),
         nose_radius_m: y[idx::NOSE_RADIUS],
         nose_radius_ratio: y[idx::NOSE_RADIUS] / (0.5 * body.diameter_m),
         mass_lost_convective_kg: y[idx::MASS_LOST_CONVECTIVE],
         mass_lost_radiative_kg: y[idx::MASS_LOST_RADIATIVE],
         heat_absorbed_j: [y[idx::HEAT_CONVECTIVE], y[idx::HEAT_RADIATIVE]],
-        sidewall: body.sidewall_heating(&k, &loads).unwrap_or_default(),
+        sidewall: ev.sidewall.unwrap_or_default(),
         heat_sidewall_j: y[idx::HEAT_SIDEWALL],
         mass_lost_sidewall_kg: y[idx::MASS_LOST_SIDEWALL],
         mass_kg: body.mass(y),
