@@ -30,14 +30,17 @@ pub trait FnOf {
 impl<F: Copy> FnOf for Option<F> {
     type F = F;
 }
-type Inner<T> = <T as FnOf>::F;
+/// The function type of an `fmi…TYPE` typedef.
+pub type Inner<T> = <T as FnOf>::F;
 
-macro_rules! api {
-    ($( $field:ident : $ty:ident = $sym:literal ),* $(,)?) => {
-        /// The resolved functions (all 34 must be present).
+/// The `Api` struct of an FMI version (one field per function, typed by its `fmi-sys`
+/// typedef), `FUNCTION_NAMES` and `Api::resolve`; shared by [`crate::fmi3::api`].
+macro_rules! fmi_api {
+    ($version:literal, $prefix:literal; $( $field:ident : $ty:ident = $sym:literal ),* $(,)?) => {
+        /// The resolved functions (all must be present).
         #[derive(Clone, Copy)]
         pub struct Api {
-            $( pub $field: Inner<$ty>, )*
+            $( pub $field: $crate::api::Inner<$ty>, )*
         }
 
         /// The exported names, in the order of [`Api`].
@@ -47,11 +50,11 @@ macro_rules! api {
             /// Resolve every function in `lib`; the error names the missing ones.
             ///
             /// # Safety
-            /// `lib` must be an FMI 2.0 binary whose `fmi2*` symbols have the standard types.
+            #[doc = concat!("`lib` must be an FMI ", $version, " binary whose `", $prefix, "*` symbols have the standard types.")]
             pub unsafe fn resolve(lib: &libloading::Library) -> Result<Api, String> {
                 let mut missing = Vec::new();
                 $(
-                    let $field: Option<Inner<$ty>> = match lib.get::<$ty>(concat!($sym, "\0").as_bytes()) {
+                    let $field: Option<$crate::api::Inner<$ty>> = match lib.get::<$ty>(concat!($sym, "\0").as_bytes()) {
                         Ok(s) => *s,
                         Err(_) => None,
                     };
@@ -60,15 +63,17 @@ macro_rules! api {
                     }
                 )*
                 if !missing.is_empty() {
-                    return Err(format!("missing FMI 2.0 functions: {}", missing.join(", ")));
+                    return Err(format!(concat!("missing FMI ", $version, " functions: {}"), missing.join(", ")));
                 }
                 Ok(Api { $( $field: $field.expect("checked"), )* })
             }
         }
     };
 }
+pub(crate) use fmi_api;
 
-api! {
+fmi_api! {
+    "2.0", "fmi2";
     get_types_platform: fmi2GetTypesPlatformTYPE = "fmi2GetTypesPlatform",
     get_version: fmi2GetVersionTYPE = "fmi2GetVersion",
     set_debug_logging: fmi2SetDebugLoggingTYPE = "fmi2SetDebugLogging",
@@ -134,18 +139,43 @@ pub struct LogMsg {
     pub format_safe: bool,
 }
 
-static LOG: Mutex<Vec<LogMsg>> = Mutex::new(Vec::new());
+/// The records a logger callback collects until the executor takes them (one per FMI version,
+/// shared by [`crate::fmi3::api`]).
+pub struct LogBuffer<T>(Mutex<Vec<T>>);
 
-fn log_buf() -> std::sync::MutexGuard<'static, Vec<LogMsg>> {
-    LOG.lock().unwrap_or_else(|e| e.into_inner())
+impl<T> LogBuffer<T> {
+    pub const fn new() -> Self {
+        LogBuffer(Mutex::new(Vec::new()))
+    }
+
+    pub fn push(&self, m: T) {
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).push(m);
+    }
+
+    /// Take every record since the last call.
+    pub fn take(&self) -> Vec<T> {
+        std::mem::take(&mut *self.0.lock().unwrap_or_else(|e| e.into_inner()))
+    }
 }
+
+impl<T> Default for LogBuffer<T> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+static LOG: LogBuffer<LogMsg> = LogBuffer::new();
 
 /// Take every message logged since the last call.
 pub fn take_log() -> Vec<LogMsg> {
-    std::mem::take(&mut *log_buf())
+    LOG.take()
 }
 
-unsafe fn opt_string(p: *const c_char) -> Option<String> {
+/// A C string as an owned string (lossy UTF-8); None for NULL.
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
+pub unsafe fn opt_string(p: *const c_char) -> Option<String> {
     (!p.is_null()).then(|| CStr::from_ptr(p).to_string_lossy().into_owned())
 }
 
@@ -193,7 +223,7 @@ unsafe extern "C" fn logger_fixed(
         text,
         format_safe,
     };
-    log_buf().push(msg);
+    LOG.push(msg);
 }
 
 /// The logger as the standard's variadic function type.

@@ -6,7 +6,8 @@
 //! `D`), so the parent knows which call is running and kills the child (SIGKILL) when that call
 //! overruns its bound: a hang. A child killed by a signal, or exiting without its result line,
 //! is a crash. The child's stderr (and, outside verbose mode, its stdout) goes to a second
-//! pipe: anything the FMU prints there is a violation.
+//! pipe: anything the FMU prints there is a violation. The child's loop over the operations
+//! ([`drive`], on a fuzzer's [`Executor`]) is shared by both fuzzers.
 
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -120,12 +121,7 @@ pub fn run_sequence(
     record: bool,
     progress_fd: Option<i32>,
 ) -> Result<SeqResult, String> {
-    // SAFETY: loading an FMU binary runs its initializers; that is what is being tested.
-    let lib = unsafe {
-        libloading::os::unix::Library::open(Some(&target.so), libc::RTLD_NOW | libc::RTLD_LOCAL)
-    }
-    .map_err(|e| format!("dlopen {}: {e}", target.so.display()))?;
-    let lib: libloading::Library = lib.into();
+    let lib = open_binary(&target.so)?;
     // SAFETY: the symbols are FMI 2.0 functions with the standard's types.
     let api: Api = unsafe { Api::resolve(&lib) }?;
     let mut ex = Exec::new(
@@ -135,15 +131,62 @@ pub fn run_sequence(
         target.resource_uri.clone(),
         progress_fd,
     );
-    let mut script = Vec::new();
-    let mut two = false;
-    match source {
+    let mut g = match source {
         Source::Seed(seed) => {
-            let mut g = Gen::new(*seed, &target.md).with_resource_files(&target.resource_files);
-            two = g.two_instances();
+            Some(Gen::new(*seed, &target.md).with_resource_files(&target.resource_files))
+        }
+        Source::Script(_) => None,
+    };
+    let two = g.as_ref().is_some_and(|g| g.two_instances());
+    let res = drive(&mut ex, source, max_calls, record, progress_fd, two, |ex| {
+        g.as_mut().expect("a seed").next(ex)
+    });
+    drop(ex);
+    lib.close().map_err(|e| format!("dlclose: {e}"))?;
+    Ok(res)
+}
+
+/// dlopen an FMU binary (RTLD_NOW | RTLD_LOCAL).
+pub fn open_binary(so: &Path) -> Result<libloading::Library, String> {
+    // SAFETY: loading an FMU binary runs its initializers; that is what is being tested.
+    let lib =
+        unsafe { libloading::os::unix::Library::open(Some(so), libc::RTLD_NOW | libc::RTLD_LOCAL) }
+            .map_err(|e| format!("dlopen {}: {e}", so.display()))?;
+    Ok(lib.into())
+}
+
+/// What the sequence loop ([`drive`]) needs of a fuzzer's executor.
+pub trait Executor {
+    type Op: Serialize;
+    /// The FMI calls made so far.
+    fn calls_made(&self) -> usize;
+    /// Run one operation.
+    fn run_op(&mut self, op: &Self::Op);
+    /// Free what the sequence left (at its end).
+    fn finish_sequence(&mut self);
+    /// Take the statistics and violations: (skipped, by_function, by_status, violations).
+    fn take_stats(&mut self) -> (usize, BTreeMap<String, u64>, [u64; 6], Vec<Violation>);
+}
+
+/// The child's sequence loop, shared by the fuzzers: the script's operations, or (a seed) those
+/// of `next` until `max_calls` calls (at most 20 × `max_calls` operations), each streamed to
+/// `progress_fd` first when `record` is set; then the executor's `finish_sequence`; the result
+/// (`two`: the seed uses two instances).
+pub fn drive<E: Executor>(
+    ex: &mut E,
+    source: &Source<E::Op>,
+    max_calls: usize,
+    record: bool,
+    progress_fd: Option<i32>,
+    two: bool,
+    mut next: impl FnMut(&E) -> E::Op,
+) -> SeqResult<E::Op> {
+    let mut script = Vec::new();
+    match source {
+        Source::Seed(_) => {
             let mut iterations = 0;
-            while ex.calls < max_calls && iterations < max_calls * 20 {
-                let op = g.next(&ex);
+            while ex.calls_made() < max_calls && iterations < max_calls * 20 {
+                let op = next(ex);
                 if record {
                     // Streamed before the call, so that the parent has the script even when
                     // the call crashes or hangs.
@@ -153,7 +196,7 @@ pub fn run_sequence(
                         write_all(fd, line.as_bytes());
                     }
                 }
-                ex.run(&op);
+                ex.run_op(&op);
                 if record {
                     script.push(op);
                 }
@@ -162,30 +205,66 @@ pub fn run_sequence(
         }
         Source::Script(ops) => {
             for op in ops {
-                ex.run(op);
+                ex.run_op(op);
             }
         }
     }
-    ex.finish();
-    let res = SeqResult {
+    ex.finish_sequence();
+    let calls = ex.calls_made();
+    let (skipped, by_function, by_status, violations) = ex.take_stats();
+    SeqResult {
         label: String::new(),
-        calls: ex.calls,
+        calls,
         ops: match source {
             Source::Seed(_) => script.len(),
             Source::Script(s) => s.len(),
         },
-        skipped: ex.skipped,
+        skipped,
         two_instances: two,
-        by_function: std::mem::take(&mut ex.by_function),
-        by_status: ex.by_status,
-        violations: std::mem::take(&mut ex.violations),
+        by_function,
+        by_status,
+        violations,
         script: record.then_some(script),
         wall_ms: 0.0,
-    };
-    drop(ex);
-    lib.close().map_err(|e| format!("dlclose: {e}"))?;
-    Ok(res)
+    }
 }
+
+/// Implement [`Executor`] for a fuzzer's `Exec` (its `calls`, `run`, `finish` and statistics
+/// fields).
+macro_rules! impl_executor {
+    ($exec:ty, $op:ty) => {
+        impl $crate::campaign::Executor for $exec {
+            type Op = $op;
+            fn calls_made(&self) -> usize {
+                self.calls
+            }
+            fn run_op(&mut self, op: &$op) {
+                self.run(op);
+            }
+            fn finish_sequence(&mut self) {
+                self.finish();
+            }
+            fn take_stats(
+                &mut self,
+            ) -> (
+                usize,
+                std::collections::BTreeMap<String, u64>,
+                [u64; 6],
+                Vec<$crate::exec::Violation>,
+            ) {
+                (
+                    self.skipped,
+                    std::mem::take(&mut self.by_function),
+                    self.by_status,
+                    std::mem::take(&mut self.violations),
+                )
+            }
+        }
+    };
+}
+pub(crate) use impl_executor;
+
+impl_executor!(Exec<'_>, Op);
 
 /// Watchdog settings of the parent.
 #[derive(Debug, Clone)]

@@ -9,6 +9,7 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 
 use crate::api::{self, sys::*, Api, LogMsg};
+use crate::common::{log_faults, state_rule, Expect, LogContext, LogRecord, StateKind};
 use crate::md::{BaseType, ModelDescription};
 use crate::ops::*;
 
@@ -69,6 +70,27 @@ pub struct Violation {
 }
 
 impl Violation {
+    pub fn new(kind: &str, function: &str, call: usize, op: usize, reason: String) -> Self {
+        Violation {
+            kind: kind.to_string(),
+            function: function.to_string(),
+            call,
+            op,
+            reason,
+        }
+    }
+
+    /// Add the violation to a sequence's list (at most 500 are kept), printing it when
+    /// `verbose` (shared by the executors of both fuzzers).
+    pub fn record(self, list: &mut Vec<Violation>, verbose: bool) {
+        if verbose {
+            println!("    !! VIOLATION {}: {}", self.kind, self.reason);
+        }
+        if list.len() < 500 {
+            list.push(self);
+        }
+    }
+
     /// The key violations are grouped by in a campaign.
     pub fn key(&self) -> String {
         format!("{}:{}", self.kind, self.function)
@@ -133,20 +155,6 @@ struct StateHandle {
 struct Blob {
     bytes: Vec<u8>,
     meta: Option<Meta>,
-}
-
-/// What the oracle expects of a call.
-#[derive(Debug, Clone)]
-enum Expect {
-    Any,
-    /// Not fmi2OK/fmi2Warning (kind, reason).
-    Fail(&'static str, String),
-    /// fmi2Error or fmi2Fatal only.
-    FailStrict(&'static str, String),
-    /// fmi2Discard.
-    Discard(String),
-    /// fmi2OK.
-    Ok(&'static str, String),
 }
 
 /// A view of an instance for the generator.
@@ -387,18 +395,9 @@ impl<'a> Exec<'a> {
     // ----------------------------------------------------------------------- reporting --
 
     fn violation(&mut self, kind: &str, function: &str, reason: String) {
-        if self.cfg.verbose {
-            println!("    !! VIOLATION {kind}: {reason}");
-        }
-        if self.violations.len() < 500 {
-            self.violations.push(Violation {
-                kind: kind.to_string(),
-                function: function.to_string(),
-                call: self.calls.saturating_sub(1),
-                op: self.op_index,
-                reason,
-            });
-        }
+        let call = self.calls.saturating_sub(1);
+        let v = Violation::new(kind, function, call, self.op_index, reason);
+        v.record(&mut self.violations, self.cfg.verbose);
     }
 
     fn progress(&self, line: &str) {
@@ -491,50 +490,8 @@ impl<'a> Exec<'a> {
                 format!("took {ms:.0} ms, bound {bound_ms:.0} ms"),
             );
         }
-        match expect {
-            Expect::Any => {}
-            Expect::Fail(kind, why) => {
-                if status <= 1 {
-                    self.violation(
-                        kind,
-                        function,
-                        format!("{} but expected an error: {why}", api::status_name(status)),
-                    );
-                }
-            }
-            Expect::FailStrict(kind, why) => {
-                if !(3..=4).contains(&status) {
-                    self.violation(
-                        kind,
-                        function,
-                        format!(
-                            "{} but expected fmi2Error/fmi2Fatal: {why}",
-                            api::status_name(status)
-                        ),
-                    );
-                }
-            }
-            Expect::Discard(why) => {
-                if status != 2 {
-                    self.violation(
-                        "status-query-not-discard",
-                        function,
-                        format!(
-                            "{} but expected fmi2Discard: {why}",
-                            api::status_name(status)
-                        ),
-                    );
-                }
-            }
-            Expect::Ok(kind, why) => {
-                if status != 0 {
-                    self.violation(
-                        kind,
-                        function,
-                        format!("{} but expected fmi2OK: {why}", api::status_name(status)),
-                    );
-                }
-            }
+        if let Some((kind, reason)) = expect.check(status, api::status_name) {
+            self.violation(kind, function, reason);
         }
         status
     }
@@ -542,53 +499,34 @@ impl<'a> Exec<'a> {
     fn check_log(&mut self, function: &'static str, slot: Option<usize>, log: &[LogMsg]) {
         let envs: Vec<usize> = self.slots.iter().flatten().map(|i| i.env).collect();
         let own = slot.and_then(|s| self.slots[s].as_ref()).map(|i| i.env);
+        let md = self.md;
+        let cx = LogContext {
+            declared: &md.log_categories,
+            callback: "logger",
+            env_name: "componentEnvironment",
+            // Instantiate logs with the environment it was given (checked there).
+            check_env: function != "fmi2Instantiate",
+            own,
+            envs: &envs,
+        };
         for m in log {
-            match &m.category {
-                None => self.violation(
-                    "log-null-category",
-                    function,
-                    format!("message {:?}", m.text),
-                ),
-                Some(c) if !self.md.log_categories.iter().any(|d| d == c) => self.violation(
-                    "log-undeclared-category",
-                    function,
-                    format!("category {c:?}, message {:?}", m.text),
-                ),
-                _ => {}
-            }
-            if !m.format_safe {
-                self.violation(
+            let rec = LogRecord {
+                category: m.category.as_deref(),
+                text: &m.text,
+                status: m.status,
+                env: m.env,
+            };
+            let unsafe_format = (!m.format_safe).then(|| {
+                (
                     "log-unsafe-format",
-                    function,
                     format!(
                         "message argument {:?} is not \"%s\" and holds a conversion (or its argument is NULL)",
                         m.format
                     ),
-                );
-            }
-            if m.status > 4 {
-                self.violation(
-                    "log-invalid-status",
-                    function,
-                    format!("logger status {}", m.status),
-                );
-            }
-            // Instantiate logs with the environment it was given (checked there).
-            if function != "fmi2Instantiate" {
-                let ok = match own {
-                    Some(e) => m.env == e,
-                    None => envs.contains(&m.env),
-                };
-                if !ok {
-                    self.violation(
-                        "log-wrong-environment",
-                        function,
-                        format!(
-                            "componentEnvironment {:#x} is not the calling instance's",
-                            m.env
-                        ),
-                    );
-                }
+                )
+            });
+            for (kind, reason) in log_faults(&rec, &cx, unsafe_format) {
+                self.violation(kind, function, reason);
             }
         }
     }
@@ -597,25 +535,19 @@ impl<'a> Exec<'a> {
 
     fn state_expect(&self, func: &str, slot: Option<usize>) -> Option<Expect> {
         let inst = slot.and_then(|s| self.slots[s].as_ref())?;
-        match inst.state {
-            MState::Unknown => None,
-            MState::Fatal => Some(Expect::FailStrict(
-                "accepted-in-fatal-state",
-                format!("{func} after fmi2Fatal (only fmi2FreeInstance is allowed)"),
-            )),
-            MState::Error if !allowed(func, MState::Error) => Some(Expect::Fail(
-                "accepted-in-error-state",
-                format!(
-                    "{func} after fmi2Error from {} (only fmi2Reset, fmi2FreeInstance, FMU-state functions and gets are allowed)",
-                    inst.error_cause
-                ),
-            )),
-            s if !allowed(func, s) => Some(Expect::Fail(
-                "accepted-illegal-state",
-                format!("{func} is not allowed in state {}", st(s)),
-            )),
-            _ => None,
-        }
+        let kind = match inst.state {
+            MState::Unknown => StateKind::Unknown,
+            MState::Fatal => StateKind::Fatal,
+            MState::Error => StateKind::Error(&inst.error_cause),
+            s => StateKind::Other(st(s).to_string()),
+        };
+        state_rule(
+            func,
+            kind,
+            allowed(func, inst.state),
+            "fmi2",
+            "fmi2Reset, fmi2FreeInstance, FMU-state functions and gets",
+        )
     }
 
     /// Update the model after a call with an instance: errors, fatal, and resynchronization

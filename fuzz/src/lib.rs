@@ -13,8 +13,11 @@
 //!   for memory checking under valgrind (`./fmu-build memcheck`).
 //! * `fmi3-fuzz`: the FMI 3.0 call-sequence fuzzer, with an FMI 3.0 state-machine oracle; its
 //!   oracle is documented in [`fmi3`]. It shares the version-neutral parts: the fork/watchdog/
-//!   pipe machinery and the statistics of [`campaign`] (through [`campaign::Runner`]), the
-//!   result and violation types, the XML tag reader of [`md`] and the argument kinds of [`ops`].
+//!   pipe machinery, the child's sequence loop and the statistics of [`campaign`] (through
+//!   [`campaign::Runner`] and [`campaign::Executor`]), the command line, summary, expectation
+//!   ([`common::Expect`]), logger-record and state-machine rules and random draws of
+//!   [`common`], the result and violation types, the XML tag reader of [`md`], the argument
+//!   kinds of [`ops`] and the function-table macro of [`api`].
 //!
 //! ## The oracle (FMI 2.0)
 //!
@@ -81,6 +84,7 @@
 
 pub mod api;
 pub mod campaign;
+pub mod common;
 pub mod exec;
 pub mod fmi3;
 pub mod gen;

@@ -105,17 +105,7 @@ impl ModelDescription {
 
     /// A value reference used by no variable of any type.
     pub fn unknown_vrs(&self) -> Vec<u32> {
-        let used: std::collections::BTreeSet<u32> = self.vars.iter().map(|v| v.vr).collect();
-        let max = used.iter().next_back().copied().unwrap_or(0);
-        let mut out = vec![u32::MAX, u32::MAX - 1, max.saturating_add(1), 999_999];
-        for k in 1..4000u32 {
-            if !used.contains(&k) {
-                out.push(k);
-                break;
-            }
-        }
-        out.retain(|v| !used.contains(v));
-        out
+        unknown_vrs(self.vars.iter().map(|v| v.vr))
     }
 
     pub fn parse(xml: &str) -> Result<Self, String> {
@@ -215,6 +205,19 @@ impl ModelDescription {
         }
         Ok(md)
     }
+}
+
+/// Value references used by none of `used` (shared with [`crate::fmi3::md`]): the largest
+/// ones, the next after the largest used, 999 999 and the smallest unused one from 1.
+pub fn unknown_vrs(used: impl Iterator<Item = u32>) -> Vec<u32> {
+    let used: std::collections::BTreeSet<u32> = used.collect();
+    let max = used.iter().next_back().copied().unwrap_or(0);
+    let mut out = vec![u32::MAX, u32::MAX - 1, max.saturating_add(1), 999_999];
+    if let Some(k) = (1..4000u32).find(|k| !used.contains(k)) {
+        out.push(k);
+    }
+    out.retain(|v| !used.contains(v));
+    out
 }
 
 /// What kind of tag the reader found (shared with the FMI 3.0 reader, [`crate::fmi3::md`]).

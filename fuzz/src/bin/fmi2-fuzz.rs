@@ -12,94 +12,40 @@
 //! Exit status: 0 when no sequence had a violation, hang or crash; 1 when one had; 2 on a usage
 //! or setup error.
 
-use std::path::PathBuf;
 use std::time::Instant;
 
-use hyperspin_fuzz::campaign::{self, Limits, SeqResult, Source, Target, Totals};
-use hyperspin_fuzz::exec::{Config, Violation};
+use hyperspin_fuzz::campaign::{self, Fmi2Runner, SeqResult, Source, Target};
+use hyperspin_fuzz::common::{self, num, Cli, DEFAULT_CALLS};
+use hyperspin_fuzz::exec::Config;
 use hyperspin_fuzz::ops::Op;
 
-struct Args {
-    fmu: PathBuf,
-    seeds: (u64, u64),
-    calls: usize,
-    jobs: usize,
+/// The arguments of fmi2-fuzz only.
+#[derive(Default)]
+struct Extra {
     cfg: Config,
-    limits: Limits,
-    replay: Option<u64>,
-    script: Option<PathBuf>,
-    verbose: bool,
     reduce: bool,
     kind: Option<String>,
-    save_script: Option<PathBuf>,
-    json: Option<PathBuf>,
 }
+
+type Args = Cli<Extra>;
 
 const USAGE: &str = "usage: fmi2-fuzz --fmu FMU [--seeds A..B] [--calls N] [--jobs J] [--time-bound-ms MS] [--step-ms-per-s MS] [--max-call-ms MS] [--state-integrity] [--lenient-error-state] [--json FILE]
        fmi2-fuzz --fmu FMU --replay SEED [--verbose] [--calls N] [--reduce [--kind KIND:FUNCTION]] [--save-script FILE]
        fmi2-fuzz --fmu FMU --script FILE [--verbose]";
 
-const DEFAULT_CALLS: usize = 200;
-
 fn parse() -> Result<Args, String> {
-    let mut a = Args {
-        fmu: PathBuf::new(),
-        seeds: (0, 100),
-        calls: DEFAULT_CALLS,
-        jobs: 2,
-        cfg: Config::default(),
-        limits: Limits::default(),
-        replay: None,
-        script: None,
-        verbose: false,
-        reduce: false,
-        kind: None,
-        save_script: None,
-        json: None,
-    };
-    let mut it = std::env::args().skip(1);
-    let num = |s: Option<String>, what: &str| -> Result<f64, String> {
-        s.ok_or(format!("{what} needs a value"))?
-            .parse::<f64>()
-            .map_err(|e| format!("{what}: {e}"))
-    };
-    while let Some(arg) = it.next() {
-        match arg.as_str() {
-            "--fmu" => a.fmu = it.next().ok_or("--fmu needs a path")?.into(),
-            "--seeds" => {
-                let s = it.next().ok_or("--seeds needs A..B")?;
-                let (x, y) = s
-                    .split_once("..")
-                    .ok_or("--seeds takes A..B (B exclusive)")?;
-                a.seeds = (
-                    x.parse().map_err(|e| format!("--seeds: {e}"))?,
-                    y.parse().map_err(|e| format!("--seeds: {e}"))?,
-                );
-            }
-            "--calls" => a.calls = num(it.next(), "--calls")? as usize,
-            "--jobs" => a.jobs = num(it.next(), "--jobs")? as usize,
-            "--time-bound-ms" => a.cfg.time_bound_ms = num(it.next(), "--time-bound-ms")?,
-            "--step-ms-per-s" => a.cfg.step_ms_per_s = num(it.next(), "--step-ms-per-s")?,
-            "--max-call-ms" => a.limits.max_call_ms = num(it.next(), "--max-call-ms")?,
-            "--replay" => a.replay = Some(num(it.next(), "--replay")? as u64),
-            "--script" => a.script = Some(it.next().ok_or("--script needs a file")?.into()),
-            "--verbose" | "-v" => a.verbose = true,
-            "--state-integrity" => a.cfg.state_integrity = true,
-            "--lenient-error-state" => a.cfg.lenient_error_state = true,
-            "--reduce" => a.reduce = true,
-            "--kind" => a.kind = Some(it.next().ok_or("--kind needs KIND:FUNCTION")?),
-            "--save-script" => {
-                a.save_script = Some(it.next().ok_or("--save-script needs a file")?.into())
-            }
-            "--json" => a.json = Some(it.next().ok_or("--json needs a file")?.into()),
-            "-h" | "--help" => return Err(String::new()),
-            other => return Err(format!("unknown argument {other}")),
+    common::parse_cli(|arg, x: &mut Extra, it| {
+        match arg {
+            "--time-bound-ms" => x.cfg.time_bound_ms = num(it.next(), "--time-bound-ms")?,
+            "--step-ms-per-s" => x.cfg.step_ms_per_s = num(it.next(), "--step-ms-per-s")?,
+            "--state-integrity" => x.cfg.state_integrity = true,
+            "--lenient-error-state" => x.cfg.lenient_error_state = true,
+            "--reduce" => x.reduce = true,
+            "--kind" => x.kind = Some(it.next().ok_or("--kind needs KIND:FUNCTION")?),
+            _ => return Ok(false),
         }
-    }
-    if a.fmu.as_os_str().is_empty() {
-        return Err("--fmu is required".into());
-    }
-    Ok(a)
+        Ok(true)
+    })
 }
 
 fn replay_command(seed: &str, calls: usize) -> String {
@@ -111,33 +57,6 @@ fn replay_command(seed: &str, calls: usize) -> String {
     format!("./fmu-build fuzz --replay {seed}{extra}")
 }
 
-fn print_violations(vs: &[Violation]) {
-    let mut seen: Vec<String> = Vec::new();
-    for v in vs {
-        if seen.contains(&v.key()) {
-            continue;
-        }
-        seen.push(v.key());
-        let n = vs.iter().filter(|w| w.key() == v.key()).count();
-        println!(
-            "  {} at call #{}{}: {}{}",
-            v.key(),
-            v.call,
-            if v.op == usize::MAX {
-                String::new()
-            } else {
-                format!(" (op {})", v.op)
-            },
-            v.reason,
-            if n > 1 {
-                format!(" ({n} times)")
-            } else {
-                String::new()
-            }
-        );
-    }
-}
-
 fn run_one(
     target: &Target,
     a: &Args,
@@ -146,19 +65,11 @@ fn run_one(
     record: bool,
     verbose: bool,
 ) -> SeqResult {
-    let mut out = None;
-    campaign::run_many(
+    let runner = Fmi2Runner {
         target,
-        &a.cfg,
-        &a.limits,
-        &[(label.to_string(), src)],
-        a.calls,
-        record,
-        verbose,
-        1,
-        |_, r| out = Some(r),
-    );
-    out.expect("one result")
+        cfg: &a.x.cfg,
+    };
+    common::run_one(&runner, a, src, label, record, verbose)
 }
 
 fn reduce(target: &Target, a: &Args, seed: u64) -> Result<bool, String> {
@@ -170,10 +81,10 @@ fn reduce(target: &Target, a: &Args, seed: u64) -> Result<bool, String> {
         true,
         false,
     );
-    let Some(key) = a
-        .kind
-        .clone()
-        .or_else(|| first.violations.first().map(|v| v.key()))
+    let Some(key) =
+        a.x.kind
+            .clone()
+            .or_else(|| first.violations.first().map(|v| v.key()))
     else {
         println!("seed {seed}: no violation to reduce");
         return Ok(false);
@@ -233,52 +144,30 @@ fn reduce(target: &Target, a: &Args, seed: u64) -> Result<bool, String> {
     }
     println!("\nreplay of the reduced script:");
     let r = run_one(target, a, Source::Script(ops), "reduced", false, true);
-    print_violations(&r.violations);
+    common::print_violations(&r.violations);
     Ok(true)
 }
 
 fn main() {
-    let a = match parse() {
-        Ok(a) => a,
-        Err(e) => {
-            if !e.is_empty() {
-                eprintln!("fmi2-fuzz: {e}");
-            }
-            eprintln!("{USAGE}");
-            std::process::exit(2);
-        }
-    };
-    let (target, dir) = match campaign::prepare(&a.fmu) {
-        Ok(x) => x,
-        Err(e) => {
-            eprintln!("fmi2-fuzz: {e}");
-            std::process::exit(2);
-        }
-    };
-    let code = run(&a, &target);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::process::exit(code);
+    common::main(
+        "fmi2-fuzz",
+        USAGE,
+        parse,
+        |a: &Args| campaign::prepare(&a.fmu),
+        run,
+    )
 }
 
 fn run(a: &Args, target: &Target) -> i32 {
+    let runner = Fmi2Runner {
+        target,
+        cfg: &a.x.cfg,
+    };
     if let Some(p) = &a.script {
-        let ops: Vec<Op> = match std::fs::read_to_string(p)
-            .map_err(|e| e.to_string())
-            .and_then(|t| serde_json::from_str(&t).map_err(|e| e.to_string()))
-        {
-            Ok(o) => o,
-            Err(e) => {
-                eprintln!("fmi2-fuzz: {}: {e}", p.display());
-                return 2;
-            }
-        };
-        let r = run_one(target, a, Source::Script(ops), "script", false, a.verbose);
-        println!("script {}: {} calls", p.display(), r.calls);
-        print_violations(&r.violations);
-        return i32::from(!r.violations.is_empty());
+        return common::run_script(&runner, a, "fmi2-fuzz", p);
     }
     if let Some(seed) = a.replay {
-        if a.reduce {
+        if a.x.reduce {
             return match reduce(target, a, seed) {
                 Ok(found) => i32::from(found),
                 Err(e) => {
@@ -287,126 +176,15 @@ fn run(a: &Args, target: &Target) -> i32 {
                 }
             };
         }
-        let r = run_one(
-            target,
-            a,
-            Source::Seed(seed),
-            &seed.to_string(),
-            a.save_script.is_some(),
-            a.verbose,
-        );
-        if let (Some(p), Some(s)) = (&a.save_script, &r.script) {
-            let _ = std::fs::write(p, serde_json::to_string_pretty(s).expect("plain data"));
-        }
-        println!(
-            "seed {seed}: {} calls ({} instance{}), {:.0} ms, {} violation{}",
-            r.calls,
-            if r.two_instances { 2 } else { 1 },
-            if r.two_instances { "s" } else { "" },
-            r.wall_ms,
-            r.violations.len(),
-            if r.violations.len() == 1 { "" } else { "s" }
-        );
-        print_violations(&r.violations);
-        return i32::from(!r.violations.is_empty());
+        return common::replay(&runner, a, seed);
     }
-
-    let (s0, s1) = a.seeds;
-    let sources: Vec<(String, Source)> =
-        (s0..s1).map(|s| (s.to_string(), Source::Seed(s))).collect();
-    println!(
-        "fmi2-fuzz: {} ({} {}), seeds {s0}..{s1}, up to {} calls each, {} jobs",
-        a.fmu.display(),
-        target.md.model_name,
-        target.md.guid,
-        a.calls,
-        a.jobs
-    );
-    let t0 = Instant::now();
-    let mut totals = Totals::default();
-    let mut all: Vec<SeqResult> = Vec::new();
-    campaign::run_many(
-        target,
-        &a.cfg,
-        &a.limits,
-        &sources,
-        a.calls,
-        false,
-        false,
-        a.jobs,
-        |_, r| {
-            totals.add(&r);
-            if a.json.is_some() {
-                all.push(r);
-            }
-        },
-    );
-    let wall = t0.elapsed().as_secs_f64();
-    println!(
-        "sequences {}, calls {} ({} operations skipped), wall {wall:.1} s",
-        totals.sequences, totals.calls, totals.skipped
-    );
-    let b = totals.by_status;
-    println!(
-        "returns: fmi2OK {}, fmi2Warning {}, fmi2Discard {}, fmi2Error {}, fmi2Fatal {}, other {}",
-        b[0], b[1], b[2], b[3], b[4], b[5]
-    );
-    println!("calls by function:");
-    let mut line = String::new();
-    for (f, n) in &totals.by_function {
-        let item = format!("{f} {n}");
-        if line.len() + item.len() > 100 {
-            println!("  {line}");
-            line.clear();
-        }
-        if !line.is_empty() {
-            line.push_str(", ");
-        }
-        line.push_str(&item);
-    }
-    if !line.is_empty() {
-        println!("  {line}");
-    }
-    println!("hangs {}, crashes {}", totals.hangs, totals.crashes);
-    if totals.by_key.is_empty() {
-        println!("no violations");
-    } else {
-        let mut kinds: std::collections::BTreeMap<&str, usize> = Default::default();
-        for (_, vs) in &totals.failing {
-            let mut seen: Vec<&str> = Vec::new();
-            for v in vs {
-                if !seen.contains(&v.kind.as_str()) {
-                    seen.push(v.kind.as_str());
-                    *kinds.entry(v.kind.as_str()).or_default() += 1;
-                }
-            }
-        }
-        let list: Vec<String> = kinds.iter().map(|(k, n)| format!("{k} {n}")).collect();
-        println!("violations by kind (sequences): {}", list.join(", "));
-        println!("violations by kind:function (sequences, first):");
-        for (k, (n, label, v)) in &totals.by_key {
-            println!(
-                "  {k}: {n} sequence{} — seed {label} call #{}: {}",
-                if *n == 1 { "" } else { "s" },
-                v.call,
-                v.reason
-            );
-        }
-        println!("failing seeds ({}):", totals.failing.len());
-        for (label, vs) in &totals.failing {
-            let kinds: Vec<String> = vs
-                .iter()
-                .map(|v| format!("{} @#{}", v.key(), v.call))
-                .collect();
-            println!(
-                "  seed {label}: {}   replay: {}",
-                kinds.join(", "),
-                replay_command(label, a.calls)
-            );
-        }
-    }
-    if let Some(p) = &a.json {
-        let _ = std::fs::write(p, serde_json::to_string(&all).expect("plain data"));
-    }
-    i32::from(totals.failed())
+    common::campaign(
+        &runner,
+        a,
+        "fmi2-fuzz",
+        &target.md.model_name,
+        &target.md.guid,
+        "fmi2",
+        |label| replay_command(label, a.calls),
+    )
 }

@@ -6,53 +6,13 @@
 //! `(instanceEnvironment, status, category, message)` (no format string, no varargs), so the
 //! callback here is an ordinary `extern "C"` function.
 
-use std::ffi::{c_char, CStr};
-use std::sync::Mutex;
+use crate::api::{opt_string, LogBuffer};
 
 pub use fmi_sys::fmi3 as sys;
 use sys::*;
 
-use crate::api::FnOf;
-
-type Inner<T> = <T as FnOf>::F;
-
-macro_rules! api {
-    ($( $field:ident : $ty:ident = $sym:literal ),* $(,)?) => {
-        /// The resolved functions (all must be present).
-        #[derive(Clone, Copy)]
-        pub struct Api {
-            $( pub $field: Inner<$ty>, )*
-        }
-
-        /// The exported names, in the order of [`Api`].
-        pub const FUNCTION_NAMES: &[&str] = &[$( $sym ),*];
-
-        impl Api {
-            /// Resolve every function in `lib`; the error names the missing ones.
-            ///
-            /// # Safety
-            /// `lib` must be an FMI 3.0 binary whose `fmi3*` symbols have the standard types.
-            pub unsafe fn resolve(lib: &libloading::Library) -> Result<Api, String> {
-                let mut missing = Vec::new();
-                $(
-                    let $field: Option<Inner<$ty>> = match lib.get::<$ty>(concat!($sym, "\0").as_bytes()) {
-                        Ok(s) => *s,
-                        Err(_) => None,
-                    };
-                    if $field.is_none() {
-                        missing.push($sym);
-                    }
-                )*
-                if !missing.is_empty() {
-                    return Err(format!("missing FMI 3.0 functions: {}", missing.join(", ")));
-                }
-                Ok(Api { $( $field: $field.expect("checked"), )* })
-            }
-        }
-    };
-}
-
-api! {
+crate::api::fmi_api! {
+    "3.0", "fmi3";
     activate_model_partition: fmi3ActivateModelPartitionTYPE = "fmi3ActivateModelPartition",
     completed_integrator_step: fmi3CompletedIntegratorStepTYPE = "fmi3CompletedIntegratorStep",
     deserialize_fmu_state: fmi3DeserializeFMUStateTYPE = "fmi3DeserializeFMUState",
@@ -153,19 +113,11 @@ pub struct LogMsg {
     pub message: Option<String>,
 }
 
-static LOG: Mutex<Vec<LogMsg>> = Mutex::new(Vec::new());
-
-fn log_buf() -> std::sync::MutexGuard<'static, Vec<LogMsg>> {
-    LOG.lock().unwrap_or_else(|e| e.into_inner())
-}
+static LOG: LogBuffer<LogMsg> = LogBuffer::new();
 
 /// Take every message logged since the last call.
 pub fn take_log() -> Vec<LogMsg> {
-    std::mem::take(&mut *log_buf())
-}
-
-unsafe fn opt_string(p: *const c_char) -> Option<String> {
-    (!p.is_null()).then(|| CStr::from_ptr(p).to_string_lossy().into_owned())
+    LOG.take()
 }
 
 unsafe extern "C" fn log_message(
@@ -180,7 +132,7 @@ unsafe extern "C" fn log_message(
         category: opt_string(category),
         message: opt_string(message),
     };
-    log_buf().push(msg);
+    LOG.push(msg);
 }
 
 /// The logger.

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::api::{self, sys::*, Api, LogMsg};
 use super::md::{ModelDescription, VarType};
 use super::ops::*;
+use crate::common::{log_faults, state_rule, Expect, LogContext, LogRecord, StateKind};
 pub use crate::exec::Violation;
 
 /// The modeled FMI 3.0 CS states. `StepTerminated` is Step Mode after fmi3DoStep returned
@@ -132,23 +133,6 @@ struct StateHandle {
 struct Blob {
     bytes: Vec<u8>,
     meta: Option<Meta>,
-}
-
-#[derive(Debug, Clone)]
-enum Expect {
-    Any,
-    /// Not fmi3OK/fmi3Warning (kind, reason).
-    Fail(&'static str, String),
-    /// fmi3Error or fmi3Fatal only.
-    FailStrict(&'static str, String),
-    /// fmi3OK.
-    Ok(&'static str, String),
-}
-
-impl Expect {
-    fn is_any(&self) -> bool {
-        matches!(self, Expect::Any | Expect::Ok(..))
-    }
 }
 
 /// A view of an instance for the generator.
@@ -397,18 +381,9 @@ impl<'a> Exec<'a> {
     // ----------------------------------------------------------------------- reporting --
 
     fn violation(&mut self, kind: &str, function: &str, reason: String) {
-        if self.cfg.verbose {
-            println!("    !! VIOLATION {kind}: {reason}");
-        }
-        if self.violations.len() < 500 {
-            self.violations.push(Violation {
-                kind: kind.to_string(),
-                function: function.to_string(),
-                call: self.calls.saturating_sub(1),
-                op: self.op_index,
-                reason,
-            });
-        }
+        let call = self.calls.saturating_sub(1);
+        let v = Violation::new(kind, function, call, self.op_index, reason);
+        v.record(&mut self.violations, self.cfg.verbose);
     }
 
     fn progress(&self, line: &str) {
@@ -498,38 +473,8 @@ impl<'a> Exec<'a> {
                 format!("took {ms:.0} ms, bound {bound_ms:.0} ms"),
             );
         }
-        match expect {
-            Expect::Any => {}
-            Expect::Fail(kind, why) => {
-                if status <= 1 {
-                    self.violation(
-                        kind,
-                        function,
-                        format!("{} but expected an error: {why}", api::status_name(status)),
-                    );
-                }
-            }
-            Expect::FailStrict(kind, why) => {
-                if !(3..=4).contains(&status) {
-                    self.violation(
-                        kind,
-                        function,
-                        format!(
-                            "{} but expected fmi3Error/fmi3Fatal: {why}",
-                            api::status_name(status)
-                        ),
-                    );
-                }
-            }
-            Expect::Ok(kind, why) => {
-                if status != 0 {
-                    self.violation(
-                        kind,
-                        function,
-                        format!("{} but expected fmi3OK: {why}", api::status_name(status)),
-                    );
-                }
-            }
+        if let Some((kind, reason)) = expect.check(status, api::status_name) {
+            self.violation(kind, function, reason);
         }
         status
     }
@@ -537,44 +482,30 @@ impl<'a> Exec<'a> {
     fn check_log(&mut self, function: &'static str, slot: Option<usize>, log: &[LogMsg]) {
         let envs: Vec<usize> = self.slots.iter().flatten().map(|i| i.env).collect();
         let own = slot.and_then(|s| self.slots[s].as_ref()).map(|i| i.env);
-        for m in log {
-            let text = m.message.clone().unwrap_or_default();
-            match &m.category {
-                None => self.violation("log-null-category", function, format!("message {text:?}")),
-                Some(c) if !self.md.log_categories.iter().any(|d| d == c) => self.violation(
-                    "log-undeclared-category",
-                    function,
-                    format!("category {c:?}, message {text:?}"),
-                ),
-                _ => {}
-            }
-            if m.message.is_none() {
-                self.violation("log-null-message", function, "a NULL message".into());
-            }
-            if m.status > 4 {
-                self.violation(
-                    "log-invalid-status",
-                    function,
-                    format!("logMessage status {}", m.status),
-                );
-            }
+        let md = self.md;
+        let cx = LogContext {
+            declared: &md.log_categories,
+            callback: "logMessage",
+            env_name: "instanceEnvironment",
             // The instantiation functions log with the environment they were given (checked
             // there).
-            if !function.starts_with("fmi3Instantiate") {
-                let ok = match own {
-                    Some(e) => m.env == e,
-                    None => envs.contains(&m.env),
-                };
-                if !ok {
-                    self.violation(
-                        "log-wrong-environment",
-                        function,
-                        format!(
-                            "instanceEnvironment {:#x} is not the calling instance's",
-                            m.env
-                        ),
-                    );
-                }
+            check_env: !function.starts_with("fmi3Instantiate"),
+            own,
+            envs: &envs,
+        };
+        for m in log {
+            let rec = LogRecord {
+                category: m.category.as_deref(),
+                text: m.message.as_deref().unwrap_or_default(),
+                status: m.status,
+                env: m.env,
+            };
+            let null_message = m
+                .message
+                .is_none()
+                .then(|| ("log-null-message", "a NULL message".to_string()));
+            for (kind, reason) in log_faults(&rec, &cx, null_message) {
+                self.violation(kind, function, reason);
             }
         }
     }
@@ -583,25 +514,19 @@ impl<'a> Exec<'a> {
 
     fn state_expect(&self, func: &str, slot: Option<usize>) -> Option<Expect> {
         let inst = slot.and_then(|s| self.slots[s].as_ref())?;
-        match inst.state {
-            MState::Unknown => None,
-            MState::Fatal => Some(Expect::FailStrict(
-                "accepted-in-fatal-state",
-                format!("{func} after fmi3Fatal (only fmi3FreeInstance is allowed)"),
-            )),
-            MState::Error if !allowed(func, MState::Error) => Some(Expect::Fail(
-                "accepted-in-error-state",
-                format!(
-                    "{func} after fmi3Error from {} (only fmi3Reset, fmi3FreeInstance, the FMU-state functions and gets are allowed)",
-                    inst.error_cause
-                ),
-            )),
-            s if !allowed(func, s) => Some(Expect::Fail(
-                "accepted-illegal-state",
-                format!("{func} is not allowed in state {s:?}"),
-            )),
-            _ => None,
-        }
+        let kind = match inst.state {
+            MState::Unknown => StateKind::Unknown,
+            MState::Fatal => StateKind::Fatal,
+            MState::Error => StateKind::Error(&inst.error_cause),
+            s => StateKind::Other(format!("{s:?}")),
+        };
+        state_rule(
+            func,
+            kind,
+            allowed(func, inst.state),
+            "fmi3",
+            "fmi3Reset, fmi3FreeInstance, the FMU-state functions and gets",
+        )
     }
 
     /// The expectation of the call itself: a NULL instance, then the state.
@@ -854,27 +779,16 @@ impl<'a> Exec<'a> {
                         .join(", ")
                 );
                 let f = self.api.set_float64;
-                let c = self.comp(s);
-                let vp = if *null_vr {
-                    std::ptr::null()
-                } else {
-                    vrs.as_ptr()
-                };
-                let xp = if *null_value {
-                    std::ptr::null()
-                } else {
-                    vals.as_ptr()
-                };
-                let (nvr, nv) = (vrs.len(), vals.len());
-                // SAFETY: the arrays hold nvr / nv elements (or are NULL, which is tested).
-                let st = self.call(
+                let st = self.call_set(
                     "fmi3SetFloat64",
                     s,
                     desc,
-                    self.bound(),
                     exp,
-                    true,
-                    || unsafe { f(c, vp, nvr, xp, nv) },
+                    f,
+                    vrs,
+                    *null_vr,
+                    &vals,
+                    *null_value,
                 );
                 self.after("fmi3SetFloat64", s, st);
             }
@@ -933,36 +847,13 @@ impl<'a> Exec<'a> {
                     "vr={vrs:?}{}, values={values:?}",
                     nulls(*null_vr, *null_value)
                 );
-                let c = self.comp(s);
-                let vp = if *null_vr {
-                    std::ptr::null()
-                } else {
-                    vrs.as_ptr()
-                };
-                let (nvr, nv) = (vrs.len(), values.len());
                 let st = if *wide {
                     let f = self.api.set_int64;
-                    let xp = if *null_value {
-                        std::ptr::null()
-                    } else {
-                        values.as_ptr()
-                    };
-                    // SAFETY: as for fmi3SetFloat64.
-                    self.call(func, s, desc, self.bound(), exp, true, || unsafe {
-                        f(c, vp, nvr, xp, nv)
-                    })
+                    self.call_set(func, s, desc, exp, f, vrs, *null_vr, values, *null_value)
                 } else {
                     let f = self.api.set_int32;
                     let v32: Vec<i32> = values.iter().map(|&x| x as i32).collect();
-                    let xp = if *null_value {
-                        std::ptr::null()
-                    } else {
-                        v32.as_ptr()
-                    };
-                    // SAFETY: as for fmi3SetFloat64.
-                    self.call(func, s, desc, self.bound(), exp, true, || unsafe {
-                        f(c, vp, nvr, xp, nv)
-                    })
+                    self.call_set(func, s, desc, exp, f, vrs, *null_vr, &v32, *null_value)
                 };
                 self.after(func, s, st);
             }
@@ -988,28 +879,17 @@ impl<'a> Exec<'a> {
                     "vr={vrs:?}{}, values={values:?}",
                     nulls(*null_vr, *null_value)
                 );
-                let c = self.comp(s);
                 let f = self.api.set_boolean;
-                let vp = if *null_vr {
-                    std::ptr::null()
-                } else {
-                    vrs.as_ptr()
-                };
-                let xp = if *null_value {
-                    std::ptr::null()
-                } else {
-                    values.as_ptr()
-                };
-                let (nvr, nv) = (vrs.len(), values.len());
-                // SAFETY: as for fmi3SetFloat64.
-                let st = self.call(
+                let st = self.call_set(
                     "fmi3SetBoolean",
                     s,
                     desc,
-                    self.bound(),
                     exp,
-                    true,
-                    || unsafe { f(c, vp, nvr, xp, nv) },
+                    f,
+                    vrs,
+                    *null_vr,
+                    values,
+                    *null_value,
                 );
                 self.after("fmi3SetBoolean", s, st);
             }
@@ -1316,6 +1196,39 @@ impl<'a> Exec<'a> {
         Expect::Any
     }
 
+    /// Call the setter `f` with `vrs` and `values` (each passed as NULL when its flag says so)
+    /// under the expectation `exp`; the status.
+    #[allow(clippy::too_many_arguments)]
+    fn call_set<T>(
+        &mut self,
+        func: &'static str,
+        s: Option<usize>,
+        desc: String,
+        exp: Expect,
+        f: SetFn<T>,
+        vrs: &[u32],
+        null_vr: bool,
+        values: &[T],
+        null_value: bool,
+    ) -> u32 {
+        let c = self.comp(s);
+        let vp = if null_vr {
+            std::ptr::null()
+        } else {
+            vrs.as_ptr()
+        };
+        let xp = if null_value {
+            std::ptr::null()
+        } else {
+            values.as_ptr()
+        };
+        let (nvr, nv) = (vrs.len(), values.len());
+        // SAFETY: the arrays hold nvr / nv elements (or are NULL, which is tested).
+        self.call(func, s, desc, self.bound(), exp, true, || unsafe {
+            f(c, vp, nvr, xp, nv)
+        })
+    }
+
     fn set_string(
         &mut self,
         slot: Slot,
@@ -1344,23 +1257,9 @@ impl<'a> Exec<'a> {
             nulls(null_vr, null_value),
             values.iter().map(str_desc).collect::<Vec<_>>().join(", ")
         );
-        let c = self.comp(s);
         let f = self.api.set_string;
-        let vp = if null_vr {
-            std::ptr::null()
-        } else {
-            vrs.as_ptr()
-        };
-        let xp = if null_value {
-            std::ptr::null()
-        } else {
-            ptrs.as_ptr()
-        };
-        let (nvr, nv) = (vrs.len(), ptrs.len());
-        // SAFETY: as for fmi3SetFloat64; every element is NULL or NUL-terminated.
-        let st = self.call(func, s, desc, self.bound(), exp, true, || unsafe {
-            f(c, vp, nvr, xp, nv)
-        });
+        // Every element is NULL or NUL-terminated.
+        let st = self.call_set(func, s, desc, exp, f, vrs, null_vr, &ptrs, null_value);
         if st <= 1 {
             if let Some(inst) = s.and_then(|i| self.slots[i].as_mut()) {
                 match (legal, inst.strings.as_mut()) {
@@ -2772,6 +2671,10 @@ impl<'a> Exec<'a> {
         }
     }
 }
+
+/// A setter of FMI 3.0: `(instance, valueReferences, nValueReferences, values, nValues)`.
+type SetFn<T> =
+    unsafe extern "C" fn(fmi3Instance, *const fmi3ValueReference, usize, *const T, usize) -> u32;
 
 fn op_short(op: &Op) -> String {
     let s = serde_json::to_string(op).unwrap_or_default();

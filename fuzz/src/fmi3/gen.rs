@@ -55,23 +55,15 @@ impl<'a> Gen<'a> {
     }
 
     fn p(&mut self, p: f64) -> bool {
-        self.rng.f64() < p
+        crate::common::chance(&mut self.rng, p)
     }
 
     fn pick<T: Clone>(&mut self, xs: &[T]) -> T {
-        xs[self.rng.usize(..xs.len())].clone()
+        crate::common::pick(&mut self.rng, xs)
     }
 
     fn weighted(&mut self, w: &[f64]) -> usize {
-        let total: f64 = w.iter().sum();
-        let mut x = self.rng.f64() * total;
-        for (i, &wi) in w.iter().enumerate() {
-            if x < wi {
-                return i;
-            }
-            x -= wi;
-        }
-        w.len() - 1
+        crate::common::weighted(&mut self.rng, w)
     }
 
     pub fn next(&mut self, ex: &Exec) -> Op {

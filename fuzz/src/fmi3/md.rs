@@ -178,14 +178,7 @@ impl ModelDescription {
 
     /// Value references used by no variable of any type.
     pub fn unknown_vrs(&self) -> Vec<u32> {
-        let used: std::collections::BTreeSet<u32> = self.vars.iter().map(|v| v.vr).collect();
-        let max = used.iter().next_back().copied().unwrap_or(0);
-        let mut out = vec![u32::MAX, u32::MAX - 1, max.saturating_add(1), 999_999];
-        if let Some(k) = (1..4000u32).find(|k| !used.contains(k)) {
-            out.push(k);
-        }
-        out.retain(|v| !used.contains(v));
-        out
+        crate::md::unknown_vrs(self.vars.iter().map(|v| v.vr))
     }
 
     pub fn parse(xml: &str) -> Result<Self, String> {

@@ -7,7 +7,9 @@
 //! sometimes with bad arguments, then a random walk biased toward the legal calls of the
 //! current state, with illegal calls and bad arguments mixed in; in ~30 % of the seeds two
 //! instances interleaved) run in a forked child with the version-neutral watchdog of
-//! [`crate::campaign`]. The executor ([`exec`]) checks every call.
+//! [`crate::campaign`]. The executor ([`exec`]) checks every call. The command line, the
+//! summary and the version-neutral oracle rules (expectations, logger records, the error and
+//! fatal states) are those of [`crate::common`].
 //!
 //! ## The oracle
 //!

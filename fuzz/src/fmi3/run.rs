@@ -1,6 +1,6 @@
 //! The FMI 3.0 side of the campaign: unpacking the FMU and running one sequence in the child
-//! ([`campaign::Runner`]); the fork, watchdog and statistics are the version-neutral ones of
-//! [`crate::campaign`].
+//! ([`campaign::Runner`]); the fork, watchdog, sequence loop ([`campaign::drive`]) and
+//! statistics are the version-neutral ones of [`crate::campaign`].
 
 use std::path::{Path, PathBuf};
 
@@ -11,6 +11,8 @@ use super::exec::{Config, Exec};
 use super::gen::Gen;
 use super::md::ModelDescription;
 use super::ops::Op;
+
+campaign::impl_executor!(Exec<'_>, Op);
 
 /// Everything a child needs.
 #[derive(Clone)]
@@ -85,12 +87,7 @@ impl Runner for Fmi3Runner<'_> {
         let target = self.target;
         let mut cfg = self.cfg.clone();
         cfg.verbose = verbose;
-        // SAFETY: loading an FMU binary runs its initializers; that is what is being tested.
-        let lib = unsafe {
-            libloading::os::unix::Library::open(Some(&target.so), libc::RTLD_NOW | libc::RTLD_LOCAL)
-        }
-        .map_err(|e| format!("dlopen {}: {e}", target.so.display()))?;
-        let lib: libloading::Library = lib.into();
+        let lib = campaign::open_binary(&target.so)?;
         // SAFETY: the symbols are FMI 3.0 functions with the standard's types.
         let api = unsafe { Api::resolve(&lib) }?;
         let mut ex = Exec::new(
@@ -100,51 +97,16 @@ impl Runner for Fmi3Runner<'_> {
             target.resource_path.clone(),
             progress_fd,
         );
-        let mut script = Vec::new();
-        let mut two = false;
-        match source {
+        let mut g = match source {
             Source::Seed(seed) => {
-                let mut g = Gen::new(*seed, &target.md).with_resource_files(&target.resource_files);
-                two = g.two_instances();
-                let mut iterations = 0;
-                while ex.calls < max_calls && iterations < max_calls * 20 {
-                    let op = g.next(&ex);
-                    if record {
-                        if let Some(fd) = progress_fd {
-                            let line =
-                                format!("O {}\n", serde_json::to_string(&op).expect("plain data"));
-                            campaign::write_all(fd, line.as_bytes());
-                        }
-                    }
-                    ex.run(&op);
-                    if record {
-                        script.push(op);
-                    }
-                    iterations += 1;
-                }
+                Some(Gen::new(*seed, &target.md).with_resource_files(&target.resource_files))
             }
-            Source::Script(ops) => {
-                for op in ops {
-                    ex.run(op);
-                }
-            }
-        }
-        ex.finish();
-        let res = SeqResult {
-            label: String::new(),
-            calls: ex.calls,
-            ops: match source {
-                Source::Seed(_) => script.len(),
-                Source::Script(s) => s.len(),
-            },
-            skipped: ex.skipped,
-            two_instances: two,
-            by_function: std::mem::take(&mut ex.by_function),
-            by_status: ex.by_status,
-            violations: std::mem::take(&mut ex.violations),
-            script: record.then_some(script),
-            wall_ms: 0.0,
+            Source::Script(_) => None,
         };
+        let two = g.as_ref().is_some_and(|g| g.two_instances());
+        let res = campaign::drive(&mut ex, source, max_calls, record, progress_fd, two, |ex| {
+            g.as_mut().expect("a seed").next(ex)
+        });
         drop(ex);
         lib.close().map_err(|e| format!("dlclose: {e}"))?;
         Ok(res)
