@@ -24,11 +24,13 @@ use std::path::{Path, PathBuf};
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as Common2, InstanceCS as Instance2};
-use fmi::fmi2::schema::{Causality, ScalarVariableElement};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::instance::InstanceCS as Instance3;
 use fmi::fmi3::{CoSimulation as _, Common as Common3, Fmi3Model as _, GetSet as _};
 use fmi::traits::FmiImport;
+
+mod common;
+use common::{real_outputs, vr_of};
 
 const STEP: f64 = 0.01;
 const N_STEPS: usize = 200; // 0 .. 2 s
@@ -134,29 +136,6 @@ fn import3(path: &Path) -> Fmi3Import {
     zip.extract(dir.path()).expect("extract the FMU");
     Fmi3Import::new(dir, &patched_for_fmi_schema(&xml))
         .unwrap_or_else(|e| panic!("the fmi crate cannot import {}: {e}", path.display()))
-}
-
-/// (name, value reference) of every Real output of the FMI 2.0 FMU; the FMI 3.0 FMU declares
-/// the same names and value references (tests/interface.rs, value_references.csv).
-fn real_outputs(import: &Fmi2Import) -> Vec<(String, u32)> {
-    import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .filter(|v| {
-            v.causality == Causality::Output && matches!(v.elem, ScalarVariableElement::Real(_))
-        })
-        .map(|v| (v.name.clone(), v.value_reference))
-        .collect()
-}
-
-fn vr_of(import: &Fmi2Import, name: &str) -> u32 {
-    import
-        .model_description()
-        .model_variable_by_name(name)
-        .unwrap_or_else(|e| panic!("no variable {name}: {e}"))
-        .value_reference
 }
 
 fn run2(import: &Fmi2Import, params: &[(u32, f64)], vrs: &[u32]) -> Vec<Vec<f64>> {

@@ -16,8 +16,10 @@ use std::path::{Path, PathBuf};
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::schema::{Causality, ScalarVariableElement};
-use fmi::traits::{FmiImport, FmiStatus};
+use fmi::traits::FmiStatus;
+
+mod common;
+use common::{real_outputs, vr_of};
 
 const STEP: f64 = 0.01;
 const N_STEPS: usize = 200; // 0 .. 2 s
@@ -44,28 +46,6 @@ fn fmu_path() -> Option<PathBuf> {
 
 fn import(path: &Path) -> Fmi2Import {
     fmi::import::from_path(path).unwrap_or_else(|e| panic!("cannot import {}: {e}", path.display()))
-}
-
-/// (name, value reference) of every Real output, in modelDescription order.
-fn real_outputs(import: &Fmi2Import) -> Vec<(String, u32)> {
-    import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .filter(|v| {
-            v.causality == Causality::Output && matches!(v.elem, ScalarVariableElement::Real(_))
-        })
-        .map(|v| (v.name.clone(), v.value_reference))
-        .collect()
-}
-
-fn vr_of(import: &Fmi2Import, name: &str) -> u32 {
-    import
-        .model_description()
-        .model_variable_by_name(name)
-        .unwrap_or_else(|e| panic!("no variable {name}: {e}"))
-        .value_reference
 }
 
 fn instantiate(import: &Fmi2Import, name: &str) -> InstanceCS {

@@ -463,29 +463,40 @@ class Slave:
 
     # ---------------------------------------------------------------- FMU state
 
+    #: The C functions behind the FMU-state methods (``Slave3``: their FMI 3.0 names; the
+    #: prototypes are the same).
+    _STATE_FUNCS = {
+        "get": "fmi2GetFMUstate",
+        "set": "fmi2SetFMUstate",
+        "free": "fmi2FreeFMUstate",
+        "size": "fmi2SerializedFMUstateSize",
+        "serialize": "fmi2SerializeFMUstate",
+        "deserialize": "fmi2DeSerializeFMUstate",
+    }
+
     def get_fmu_state(self, state: c_void_p | None = None) -> tuple[int, c_void_p]:
         state = c_void_p() if state is None else state
-        return self.raw("fmi2GetFMUstate")(self.component, byref(state)), state
+        return self.raw(self._STATE_FUNCS["get"])(self.component, byref(state)), state
 
     def set_fmu_state(self, state: c_void_p) -> int:
-        return self.raw("fmi2SetFMUstate")(self.component, state)
+        return self.raw(self._STATE_FUNCS["set"])(self.component, state)
 
     def free_fmu_state(self, state: c_void_p) -> int:
-        return self.raw("fmi2FreeFMUstate")(self.component, byref(state))
+        return self.raw(self._STATE_FUNCS["free"])(self.component, byref(state))
 
     def serialize_fmu_state(self, state: c_void_p) -> tuple[int, bytes]:
         size = c_size_t(0)
-        st = self.raw("fmi2SerializedFMUstateSize")(self.component, state, byref(size))
+        st = self.raw(self._STATE_FUNCS["size"])(self.component, state, byref(size))
         if st != OK:
             return st, b""
         buf = create_string_buffer(size.value)
-        st = self.raw("fmi2SerializeFMUstate")(self.component, state, buf, size.value)
+        st = self.raw(self._STATE_FUNCS["serialize"])(self.component, state, buf, size.value)
         return st, buf.raw
 
     def deserialize_fmu_state(self, data: bytes) -> tuple[int, c_void_p]:
         state = c_void_p()
         buf = create_string_buffer(data, len(data))
-        return self.raw("fmi2DeSerializeFMUstate")(self.component, buf, len(data), byref(state)), state
+        return self.raw(self._STATE_FUNCS["deserialize"])(self.component, buf, len(data), byref(state)), state
 
     # ---------------------------------------------------------------- log
 

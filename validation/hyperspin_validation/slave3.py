@@ -38,7 +38,6 @@ from ctypes import (
     c_size_t,
     c_uint,
     c_void_p,
-    create_string_buffer,
 )
 from typing import Iterable, Sequence
 
@@ -112,6 +111,14 @@ class Slave3(Slave):
     must be left at its default)."""
 
     fmi_version = "3.0"
+    _STATE_FUNCS = {
+        "get": "fmi3GetFMUState",
+        "set": "fmi3SetFMUState",
+        "free": "fmi3FreeFMUState",
+        "size": "fmi3SerializedFMUStateSize",
+        "serialize": "fmi3SerializeFMUState",
+        "deserialize": "fmi3DeserializeFMUState",
+    }
 
     def __init__(self, extracted_fmu, model_description, *, instance_name: str = "hyperspin",
                  logging_on: bool = True, guid: str | None = None, fmu_type=None,
@@ -286,29 +293,3 @@ class Slave3(Slave):
         if kind != fmi2Terminated:
             raise ValueError("FMI 3.0 has no status queries; only terminateSimulation of fmi3DoStep")
         return OK, self._terminated
-
-    # ---------------------------------------------------------------- FMU state
-
-    def get_fmu_state(self, state: c_void_p | None = None) -> tuple[int, c_void_p]:
-        state = c_void_p() if state is None else state
-        return self.raw("fmi3GetFMUState")(self.component, byref(state)), state
-
-    def set_fmu_state(self, state: c_void_p) -> int:
-        return self.raw("fmi3SetFMUState")(self.component, state)
-
-    def free_fmu_state(self, state: c_void_p) -> int:
-        return self.raw("fmi3FreeFMUState")(self.component, byref(state))
-
-    def serialize_fmu_state(self, state: c_void_p) -> tuple[int, bytes]:
-        size = c_size_t(0)
-        st = self.raw("fmi3SerializedFMUStateSize")(self.component, state, byref(size))
-        if st != OK:
-            return st, b""
-        buf = create_string_buffer(size.value)
-        st = self.raw("fmi3SerializeFMUState")(self.component, state, buf, size.value)
-        return st, buf.raw
-
-    def deserialize_fmu_state(self, data: bytes) -> tuple[int, c_void_p]:
-        state = c_void_p()
-        buf = create_string_buffer(data, len(data))
-        return self.raw("fmi3DeserializeFMUState")(self.component, buf, len(data), byref(state)), state

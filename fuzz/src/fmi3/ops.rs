@@ -185,7 +185,7 @@ pub enum Op {
     Reset {
         slot: Slot,
     },
-    /// fmi3Get<ty> (Enumeration: fmi3GetInt64) with nValues = the values the references hold
+    /// `fmi3Get<ty>` (Enumeration: `fmi3GetInt64`) with nValues = the values the references hold
     /// + `delta`.
     Get {
         slot: Slot,
@@ -225,7 +225,7 @@ pub enum Op {
         null_vr: bool,
         null_value: bool,
     },
-    /// fmi3Set<ty> of a type without variables (zeros; nValues = `n_values`).
+    /// `fmi3Set<ty>` of a type without variables (zeros; nValues = `n_values`).
     SetOther {
         slot: Slot,
         ty: VarType,
