@@ -628,50 +628,48 @@ impl<M: Model> Instance<M> {
     /// [`Instance::get`] after the value references were resolved to `indices`.
     /// `has_time`: one of them is the independent variable.
     fn get_resolved(&mut self, indices: &[usize], has_time: bool, out: &mut [f64]) -> Res {
-        {
-            let info = M::info();
-            let vars = &info.variables;
-            let is_time = |i: usize| info.is_independent(i);
-            if !has_time {
-                // The usual case: every value from the model, straight into `out`.
-                if !indices.is_empty() {
-                    let (mut ctx, model) = self.context();
-                    model
-                        .get(&mut ctx, indices, out)
-                        .map_err(|e| (Status::Error, e))?;
-                }
-            } else {
-                let (model_idx, model_pos): (Vec<usize>, Vec<usize>) = indices
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, &i)| !is_time(i))
-                    .map(|(k, &i)| (i, k))
-                    .unzip();
-                let mut buf = vec![0.0; model_idx.len()];
-                if !model_idx.is_empty() {
-                    let (mut ctx, model) = self.context();
-                    model
-                        .get(&mut ctx, &model_idx, &mut buf)
-                        .map_err(|e| (Status::Error, e))?;
-                }
-                for (k, &i) in indices.iter().enumerate() {
-                    if is_time(i) {
-                        out[k] = self.time_s;
-                    }
-                }
-                for (k, v) in model_pos.into_iter().zip(buf) {
-                    out[k] = v;
+        let info = M::info();
+        let vars = &info.variables;
+        let is_time = |i: usize| info.is_independent(i);
+        if !has_time {
+            // The usual case: every value from the model, straight into `out`.
+            if !indices.is_empty() {
+                let (mut ctx, model) = self.context();
+                model
+                    .get(&mut ctx, indices, out)
+                    .map_err(|e| (Status::Error, e))?;
+            }
+        } else {
+            let (model_idx, model_pos): (Vec<usize>, Vec<usize>) = indices
+                .iter()
+                .enumerate()
+                .filter(|(_, &i)| !is_time(i))
+                .map(|(k, &i)| (i, k))
+                .unzip();
+            let mut buf = vec![0.0; model_idx.len()];
+            if !model_idx.is_empty() {
+                let (mut ctx, model) = self.context();
+                model
+                    .get(&mut ctx, &model_idx, &mut buf)
+                    .map_err(|e| (Status::Error, e))?;
+            }
+            for (k, &i) in indices.iter().enumerate() {
+                if is_time(i) {
+                    out[k] = self.time_s;
                 }
             }
-            // Never fmi2OK with a value that is not a number.
-            if let Some(k) = out.iter().position(|v| !v.is_finite()) {
-                return err(format!(
-                    "{} = {}: the model produced a value that is not finite (a bug or a state outside the model's range; the values are not usable)",
-                    vars[indices[k]].name, out[k]
-                ));
+            for (k, v) in model_pos.into_iter().zip(buf) {
+                out[k] = v;
             }
-            Ok(())
         }
+        // Never fmi2OK with a value that is not a number.
+        if let Some(k) = out.iter().position(|v| !v.is_finite()) {
+            return err(format!(
+                "{} = {}: the model produced a value that is not finite (a bug or a state outside the model's range; the values are not usable)",
+                vars[indices[k]].name, out[k]
+            ));
+        }
+        Ok(())
     }
 
     /// The per-variable set rule: causality and variability against the current state.

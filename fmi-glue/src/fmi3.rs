@@ -53,8 +53,8 @@ const MAGIC: u64 = 0x464d_4947_4c55_4533; // "FMIGLUE3"
 /// Renames the FMI 2.0 function, argument, type and state names of the core's messages to FMI
 /// 3.0 ones (`fmi2SetupExperiment` → `fmi3EnterInitializationMode`, `fmi2GetFMUstate` →
 /// `fmi3GetFMUState`, `fmi2Terminated` → `terminateSimulation`, state `StepComplete` →
-/// `StepMode`, …; any other `fmi2` prefix becomes `fmi3`). `func` is the FMI 3.0 function being called: the core's generic `fmi2Get`
-/// and `fmi2Set` become its name.
+/// `StepMode`, …; any other `fmi2` prefix becomes `fmi3`). `func` is the FMI 3.0 function
+/// being called: the core's generic `fmi2Get` and `fmi2Set` become its name.
 pub fn fmi3_wording(func: &str, text: &str) -> String {
     const RENAMES: &[(&str, &str)] = &[
         ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),

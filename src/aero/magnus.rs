@@ -402,8 +402,8 @@ pub fn edge_state(mach: f64, cone_half_angle_rad: f64) -> EdgeState {
         EDGE_ESTIMATE_MIN_MACH
     };
     let m2 = m * m;
+    // γ = 1.4: γ/(γ − 1) = 7/2 and 1/(γ − 1) = 5/2 (math::powers).
     let t0 = 1.0 + 0.5 * (g - 1.0) * m2; // T0/T∞
-                                         // γ = 1.4: γ/(γ − 1) = 7/2 and 1/(γ − 1) = 5/2 (math::powers).
     let p0 = pow_3_5(t0); // p0/p∞
                           // Rayleigh pitot p02/p∞ (m ≥ 2 > 1).
     let pitot = pow_3_5((g + 1.0).powi(2) * m2 / (4.0 * g * m2 - 2.0 * (g - 1.0)))
@@ -692,8 +692,9 @@ fn sinc(a: f64) -> f64 {
 /// Magnus coefficients of `body` about the cg at `s_cg_m` (m behind the nose tip).
 ///
 /// Cheap (≈ 0.5 µs): one edge estimate and 16 Gauss points per segment, no `pow` per point.
-/// Finite for any α_t, p, and V ≥ 0. The cap carries the forebody (cone) loading with its local radius (Vaughn & Reis give no
-/// separate sphere loading; its share is below 1e-4 for the baseline vehicle).
+/// Finite for any α_t, p, and V ≥ 0. The cap carries the forebody (cone) loading with its local
+/// radius (Vaughn & Reis give no separate sphere loading; its share is below 1e-4 for the
+/// baseline vehicle).
 pub fn magnus(
     body: &BodyShape,
     s_cg_m: f64,

@@ -400,8 +400,6 @@ impl OutputCache {
     }
 
     /// The first read of output `j` in this state.
-    #[cold]
-    #[inline(never)]
     fn compute(&mut self, j: usize) -> f64 {
         let fields = output_fields();
         if self.values.len() != fields.len() {
