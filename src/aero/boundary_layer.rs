@@ -35,6 +35,10 @@
 //!    F_f = ∫ τ_w cosθ dA = ∫ τ_w 2π r dx; roll damping: the spinning wall slips against the edge
 //!    flow by p r, the circumferential shear is τ_w p r/u_e (linear in p), the roll moment
 //!    L = −p ∫ τ_w r²/u_e dA; heat rate Q̇ = ∫ q_w dA and the net Q̇_net = ∫ max(q_w − q_rerad, 0) dA.
+//!    With r linear in ℓ on a segment, every integral is a sum of moments ∫ C_f ℓⁿ dℓ (n ≤ 3):
+//!    in closed form for the laminar law, from the tabulated closed form of
+//!    [`super::turbulent_moments`] for the turbulent one (the net heat rate up to the length
+//!    where q_w falls to q_rerad, the law inverted there).
 //!
 //! At incidence the layer is taken as at zero incidence with the free-stream speed, and the
 //! friction force acts on the axial flow component: F = −q∞ S C_Af,0 cos α_t x̂ (its work is
@@ -45,6 +49,7 @@ use serde::{Deserialize, Serialize};
 
 use super::magnus::sutherland_viscosity;
 use super::newtonian::cpmax_rayleigh;
+use super::turbulent_moments::{self, length_where_cf_is};
 use crate::environment::atmosphere::{GAS_CONSTANT_AIR_J_KG_K, HEAT_CAPACITY_RATIO_AIR};
 use crate::math::powers::{is_gamma_7_5, pow_2_5, pow_3_5};
 use crate::math::quadrature::rule;
@@ -77,8 +82,9 @@ const CP: f64 = GAMMA * R_AIR / (GAMMA - 1.0);
 const PRANDTL_SQRT: f64 = 0.842_614_977_317_635_8;
 const PRANDTL_CBRT: f64 = 0.892_112_140_445_634_7;
 const PRANDTL_M23: f64 = 1.256_495_972_458_640_4;
-/// Gauss–Legendre points on the turbulent part of a segment (the integrand is a power of
-/// log Re times a polynomial in ℓ: 12 points give better than 1e-6 on the default body).
+/// Gauss–Legendre points on the turbulent part of a segment where the closed-form moments of
+/// [`turbulent_moments`] are not tabulated (Re* above 10¹⁵; the integrand is a power of log Re
+/// times a polynomial in ℓ: 12 points give better than 1e-6 on the default body).
 const TURBULENT_POINTS: usize = 12;
 
 crate::choice_enum! {
@@ -204,48 +210,87 @@ fn shock_total_pressure_ratio(p_ratio: f64) -> f64 {
         * pow_2_5((g + 1.0) / (2.0 * g * mn2 - (g - 1.0)))
 }
 
-/// Surface pressure over p∞ on a frustum of inclination `theta` (rad, > 0 forward-facing).
-fn pressure_ratio(mach: f64, theta: f64) -> f64 {
-    if theta <= 0.0 || mach <= 1.0 {
-        return 1.0;
-    }
-    let g = GAMMA;
-    let m2 = mach * mach;
-    let p_normal = 1.0 + 2.0 * g / (g + 1.0) * (m2 - 1.0);
-    (1.0 + 0.5 * g * m2 * cpmax_rayleigh(mach, g) * theta.sin().powi(2)).min(p_normal)
-}
-
 /// Edge state on a segment of inclination `theta` behind a forebody cone of half-angle
 /// `forebody_theta` (module docs, step 1).
 pub fn edge_conditions(fs: &FreeStream, forebody_theta: f64, theta: f64) -> EdgeConditions {
-    let g = GAMMA;
-    let t_inf = fs.temperature_k;
-    let p_inf = fs.density_kg_m3 * R_AIR * t_inf;
-    let a_inf = (g * R_AIR * t_inf).sqrt();
-    let mach = fs.speed_m_s / a_inf;
-    if mach <= 1.0 {
-        return EdgeConditions {
-            pressure_pa: p_inf,
-            temperature_k: t_inf,
-            velocity_m_s: fs.speed_m_s,
+    EdgeSolver::new(fs, forebody_theta).at(theta)
+}
+
+/// What the edge states of all segments share (the free stream and the forebody shock's total
+/// pressure), computed once per boundary layer.
+struct EdgeSolver {
+    fs: FreeStream,
+    mach: f64,
+    p_inf: f64,
+    /// T0/T∞.
+    t0: f64,
+    /// Edge total pressure over p∞ (behind the forebody cone's shock).
+    p0_edge: f64,
+    /// ½ γ M² C_pmax and the normal-shock pressure ratio of [`Self::pressure_ratio`].
+    newtonian: f64,
+    p_normal: f64,
+}
+
+impl EdgeSolver {
+    fn new(fs: &FreeStream, forebody_theta: f64) -> Self {
+        let g = GAMMA;
+        let t_inf = fs.temperature_k;
+        let p_inf = fs.density_kg_m3 * R_AIR * t_inf;
+        let mach = fs.speed_m_s / (g * R_AIR * t_inf).sqrt();
+        let m2 = mach * mach;
+        let mut solver = Self {
+            fs: *fs,
             mach,
-            density_kg_m3: fs.density_kg_m3,
+            p_inf,
+            t0: 1.0 + 0.5 * (g - 1.0) * m2,
+            p0_edge: 1.0,
+            newtonian: 0.0,
+            p_normal: 1.0,
         };
+        if mach > 1.0 {
+            solver.newtonian = 0.5 * g * m2 * cpmax_rayleigh(mach, g);
+            solver.p_normal = 1.0 + 2.0 * g / (g + 1.0) * (m2 - 1.0);
+            // p0/p∞ isentropic (γ/(γ − 1) = 7/2), times the forebody shock's loss.
+            solver.p0_edge = pow_3_5(solver.t0)
+                * shock_total_pressure_ratio(solver.pressure_ratio(forebody_theta));
+        }
+        solver
     }
-    let t0 = 1.0 + 0.5 * (g - 1.0) * mach * mach; // T0/T∞
-    let p0 = pow_3_5(t0); // p0/p∞ (isentropic, γ/(γ − 1) = 7/2)
-    let p0_edge = p0 * shock_total_pressure_ratio(pressure_ratio(mach, forebody_theta));
-    let pe = pressure_ratio(mach, theta).min(p0_edge);
-    let tt = (p0_edge / pe).max(1.0).powf((g - 1.0) / g); // 1 + (γ−1)/2 M_e²
-    let me2 = (tt - 1.0) / (0.5 * (g - 1.0));
-    let te = t_inf * t0 / tt;
-    let pressure_pa = pe * p_inf;
-    EdgeConditions {
-        pressure_pa,
-        temperature_k: te,
-        velocity_m_s: me2.sqrt() * (g * R_AIR * te).sqrt(),
-        mach: me2.sqrt(),
-        density_kg_m3: pressure_pa / (R_AIR * te),
+
+    /// Surface pressure over p∞ on a frustum of inclination `theta` (rad, > 0 forward-facing):
+    /// modified Newtonian, capped at the normal-shock value; p∞ elsewhere.
+    fn pressure_ratio(&self, theta: f64) -> f64 {
+        if theta <= 0.0 || self.mach <= 1.0 {
+            return 1.0;
+        }
+        (1.0 + self.newtonian * theta.sin().powi(2)).min(self.p_normal)
+    }
+
+    fn at(&self, theta: f64) -> EdgeConditions {
+        let g = GAMMA;
+        let fs = &self.fs;
+        let t_inf = fs.temperature_k;
+        if self.mach <= 1.0 {
+            return EdgeConditions {
+                pressure_pa: self.p_inf,
+                temperature_k: t_inf,
+                velocity_m_s: fs.speed_m_s,
+                mach: self.mach,
+                density_kg_m3: fs.density_kg_m3,
+            };
+        }
+        let pe = self.pressure_ratio(theta).min(self.p0_edge);
+        let tt = (self.p0_edge / pe).max(1.0).powf((g - 1.0) / g); // 1 + (γ−1)/2 M_e²
+        let me2 = (tt - 1.0) / (0.5 * (g - 1.0));
+        let te = t_inf * self.t0 / tt;
+        let pressure_pa = pe * self.p_inf;
+        EdgeConditions {
+            pressure_pa,
+            temperature_k: te,
+            velocity_m_s: me2.sqrt() * (g * R_AIR * te).sqrt(),
+            mach: me2.sqrt(),
+            density_kg_m3: pressure_pa / (R_AIR * te),
+        }
     }
 }
 
@@ -256,8 +301,7 @@ pub fn laminar_cf(re: f64) -> f64 {
 
 /// Schultz-Grunow local turbulent C_f* at Re* (floored at Re = 10³ to stay finite).
 pub fn turbulent_cf(re: f64) -> f64 {
-    // (log₁₀ Re)^−2.584 as exp(−2.584 ln log₁₀ Re): cheaper than `powf`, equal to a few ulp.
-    0.370 * (-2.584 * re.max(1.0e3).log10().ln()).exp()
+    turbulent_moments::schultz_grunow_cf(re)
 }
 
 /// Reference-enthalpy properties of one segment and regime.
@@ -323,6 +367,7 @@ pub fn boundary_layer(
         .unwrap_or(body.cone_half_angle_rad)
         .max(0.0);
     let mu_e_of = |e: &EdgeConditions| sutherland_viscosity(e.temperature_k);
+    let edges = EdgeSolver::new(fs, forebody_theta);
     // Running length at the start of the current segment.
     let mut ell0 = 0.0;
     let mut transition: Option<f64> = None; // running length of the transition
@@ -338,7 +383,7 @@ pub fn boundary_layer(
         let (theta, slant) = inclination(seg);
         let forebody_cone = matches!(seg, Segment::Cone { .. }) && body.is_forebody(seg);
         let ell1 = ell0 + (x1 - x0) * slant;
-        let e = edge_conditions(fs, forebody_theta, theta);
+        let e = edges.at(theta);
         out.validity.mach_outside |= e.mach > EDGE_MACH_LIMIT;
         let mu_e = mu_e_of(&e);
         let lam = reference(&e, h_w, false);
@@ -432,27 +477,70 @@ pub fn boundary_layer(
                 area,
             );
         }
-        // Turbulent part [ℓ_t, ℓ1] by Gauss–Legendre.
+        // Turbulent part [ℓ_t, ℓ1]: the law's moments in closed form (`turbulent_moments`),
+        // Gauss–Legendre where they are not tabulated (Re above 10¹⁵).
         if ell1 > ell_t {
             let rf = &tur;
             out.validity.reynolds_outside |=
                 rf.rho * u * ell1 / (k_tur * rf.mu) > TURBULENT_MAX_REYNOLDS;
             let q_factor = PRANDTL_M23 * (rf.h_aw - h_w).max(0.0) / u;
-            let half = 0.5 * (ell1 - ell_t);
-            let (nodes, weights) = rule(TURBULENT_POINTS);
-            for (xi, wi) in nodes.iter().zip(weights) {
-                let ell = ell_t + half * (xi + 1.0);
-                let radius = alpha + beta * ell;
-                let tau = 0.5 * rf.rho * u * u * turbulent_cf(rf.rho * u * ell / (k_tur * rf.mu));
-                let q = tau * q_factor;
-                let da = two_pi * radius * wi * half;
+            let c = rf.rho * u / (k_tur * rf.mu); // Re*/ℓ
+            let t = 0.5 * rf.rho * u * u; // τ_w = t C_f
+            let q_rr = opts.reradiated_flux_w_m2;
+            let r3 = |[m0, m1, m2, m3]: [f64; 4]| {
+                alpha.powi(3) * m0
+                    + 3.0 * alpha * alpha * beta * m1
+                    + 3.0 * alpha * beta * beta * m2
+                    + beta.powi(3) * m3
+            };
+            let span = |a: f64, b: f64| alpha * (b - a) + 0.5 * beta * (b * b - a * a);
+            // q = t q_factor C_f falls with ℓ: it exceeds q_rr up to ℓ_c.
+            let ell_c = if q_rr <= 0.0 {
+                ell1
+            } else {
+                length_where_cf_is(c, q_rr / (t * q_factor)).map_or(ell_t, |l| l.clamp(ell_t, ell1))
+            };
+            // The moments over [ℓ_t, ℓ1] and [ℓ_t, ℓ_c] from the antiderivative at the three ends.
+            let at = |l: f64| turbulent_moments::antiderivative(c, l);
+            let closed = at(ell_t).zip(at(ell1)).and_then(|(p_t, p_1)| {
+                let p_c = if ell_c == ell1 {
+                    p_1
+                } else if ell_c == ell_t {
+                    p_t
+                } else {
+                    at(ell_c)?
+                };
+                let diff = |p: [f64; 4]| -> [f64; 4] { std::array::from_fn(|n| p[n] - p_t[n]) };
+                Some((diff(p_1), diff(p_c)))
+            });
+            if let Some((m, j)) = closed {
+                let tau_r = t * (alpha * m[0] + beta * m[1]); // ∫ τ r dℓ
+                let q_net = two_pi
+                    * (t * q_factor * (alpha * j[0] + beta * j[1]) - q_rr * span(ell_t, ell_c));
                 add(
-                    tau * da,
-                    tau * radius * radius * da,
-                    q * da,
-                    (q - opts.reradiated_flux_w_m2).max(0.0) * da,
-                    da,
+                    two_pi * tau_r,
+                    two_pi * t * r3(m),
+                    two_pi * q_factor * tau_r,
+                    q_net.max(0.0),
+                    two_pi * span(ell_t, ell1),
                 );
+            } else {
+                let half = 0.5 * (ell1 - ell_t);
+                let (nodes, weights) = rule(TURBULENT_POINTS);
+                for (xi, wi) in nodes.iter().zip(weights) {
+                    let ell = ell_t + half * (xi + 1.0);
+                    let radius = alpha + beta * ell;
+                    let tau = t * turbulent_cf(c * ell);
+                    let q = tau * q_factor;
+                    let da = two_pi * radius * wi * half;
+                    add(
+                        tau * da,
+                        tau * radius * radius * da,
+                        q * da,
+                        (q - q_rr).max(0.0) * da,
+                        da,
+                    );
+                }
             }
         }
         ell0 = ell1;

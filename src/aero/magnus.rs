@@ -97,6 +97,10 @@ const GAMMA: f64 = 1.4;
 const _: () = assert!(is_gamma_7_5(GAMMA));
 /// `MIN_TURBULENT_REYNOLDS^(−1/5)` (= 0.1 for 10⁵).
 const MIN_TURBULENT_REYNOLDS_M02: f64 = 0.1;
+/// 1/√3, the forebody loading factor of 4.2.1.1 (checked in the tests).
+const FRAC_1_SQRT_3: f64 = 0.577_350_269_189_625_8;
+/// `MIN_TURBULENT_REYNOLDS^(1/5)` (= 10 for 10⁵).
+const MIN_TURBULENT_REYNOLDS_P02: f64 = 10.0;
 /// `(2/π)(4.05·2/3 − 1.15·4/15)`: the |α| coefficient of the φ-integrated cylinder loading
 /// (printed as 1.52 in 4.2.1.7).
 pub const CYLINDER_ALPHA_COEFFICIENT: f64 = 2.0 / PI * (4.05 * 2.0 / 3.0 - 1.15 * 4.0 / 15.0);
@@ -598,19 +602,24 @@ impl Loading {
 }
 
 /// (∫ w ds, ∫ w s ds) over the body, each segment [a, b] in the variable t = s^{1/5} (s = t⁵,
-/// ds = 5t⁴ dt) with 16 Gauss–Legendre points in t. Where the local Reynolds number is above
-/// the law's floor, δ ∝ s^{4/5} = t⁴: the integrand is then a polynomial in t on the cylinder
-/// (degree 8) and on a boattail or flare (degree 13), integrated exactly, and the nose cone
-/// (s from 0) is the same polynomial map as s = b u⁵. No `pow` per node: one for
-/// Re^{−1/5} and one per segment end (issue 13).
+/// ds = 5t⁴ dt) by Gauss–Legendre in t, each segment split where the local Reynolds number
+/// crosses the law's floor (t = 10⁵^{1/5} Re^{−1/5}: the loading has a kink there). On each
+/// side of the floor the thickness is a monomial in t (δ ∝ t⁴ above, t⁵ below), so the
+/// integrand is a polynomial in t on the cylinder (degree ≤ 9) and on a boattail or flare
+/// (degree ≤ 14): 8 points integrate it exactly. On the nose cone the blunting factor
+/// e^{−s/(K r_n)} makes it smooth but not polynomial (8 points), and on the cap (a share below
+/// 1e-4 of the loading) the radius is a square root (4 points); the loading integrals agree with
+/// a 1024-point composite rule per segment to 3e-8, also for noses of r_n/d = 0.01 and 0.001
+/// (test). No `pow` per node: one for Re^{−1/5} and one per segment end (issue 13).
 fn integrate(body: &BodyShape, l: &Loading) -> (f64, f64) {
     let (mut i0, mut i1) = (0.0, 0.0);
     // 0.37 τ Re^{-1/5}; Re = 0 (no flow) leaves every node on the floor branch.
     let thick = 0.37 * l.tau;
-    let re_m02 = if l.re_per_m > 0.0 {
-        l.re_per_m.powf(-0.2)
+    let (re_m02, t_floor) = if l.re_per_m > 0.0 {
+        let r = l.re_per_m.powf(-0.2);
+        (r, MIN_TURBULENT_REYNOLDS_P02 * r)
     } else {
-        0.0
+        (0.0, f64::INFINITY)
     };
     let mut t_end = (f64::NAN, 0.0); // (s, s^{1/5}) of the last segment end
     let mut fifth_root = |s: f64| {
@@ -622,6 +631,8 @@ fn integrate(body: &BodyShape, l: &Loading) -> (f64, f64) {
             t
         }
     };
+    let gl4 = &crate::math::quadrature::GAUSS_LEGENDRE_4;
+    let gl8 = &crate::math::quadrature::GAUSS_LEGENDRE_8;
     for seg in &body.segments {
         let (a, b) = seg.span_m();
         if b <= a {
@@ -629,27 +640,66 @@ fn integrate(body: &BodyShape, l: &Loading) -> (f64, f64) {
         }
         let forebody = body.is_forebody(seg);
         let (ta, tb) = (fifth_root(a), fifth_root(b));
-        let dt = tb - ta;
-        let mut add = |u: f64, wt: f64| {
-            // u ∈ [0, 1]
-            let t = ta + dt * u;
-            let t4 = (t * t) * (t * t);
-            let s = t4 * t;
-            let delta = if l.re_per_m * s >= MIN_TURBULENT_REYNOLDS {
-                thick * re_m02 * t4
-            } else {
-                thick * s * MIN_TURBULENT_REYNOLDS_M02
-            };
-            let w = l.shape(seg, forebody, s) * delta * 5.0 * t4 * dt * wt;
-            i0 += w;
-            i1 += w * s;
+        let (nodes, weights): (&[f64], &[f64]) = match seg {
+            Segment::SphericalCap { .. } => (&gl4.nodes, &gl4.weights),
+            _ => (&gl8.nodes, &gl8.weights),
         };
-        // Constant nodes (this runs at every right-hand side): pairs ±x from the centre out.
-        let gl = &crate::math::quadrature::GAUSS_LEGENDRE_16;
-        for k in 8..16 {
-            let (x, wt) = (gl.nodes[k], 0.5 * gl.weights[k]);
-            add(0.5 * (1.0 - x), wt);
-            add(0.5 * (1.0 + x), wt);
+        // w/δ on this segment (`Loading::shape`, hoisted): factor · radius(s) · blunting(s),
+        // the radius c0 + c1 s on a frustum or cylinder, √(s (2R − s)) on the cap.
+        let (factor, blunted) = if forebody {
+            if l.inv_swallow_m > 0.0 {
+                (FRAC_1_SQRT_3, true)
+            } else {
+                (FRAC_1_SQRT_3 * l.v_sharp, false)
+            }
+        } else {
+            (1.5 * l.cyl_alpha, false)
+        };
+        let (c0, c1, cap_radius) = match *seg {
+            Segment::SphericalCap { radius_m, .. } => (0.0, 0.0, Some(radius_m)),
+            Segment::Cone {
+                s0_m,
+                r0_m,
+                s1_m,
+                r1_m,
+            } => {
+                let c1 = (r1_m - r0_m) / (s1_m - s0_m);
+                (r0_m - c1 * s0_m, c1, None)
+            }
+            Segment::Cylinder { radius_m, .. } => (radius_m, 0.0, None),
+        };
+        // The pieces [ta, t_floor] (below the floor) and [t_floor, tb] (above).
+        let split = t_floor.clamp(ta, tb);
+        for (p0, p1, above) in [(ta, split, false), (split, tb, true)] {
+            let dt = p1 - p0;
+            if dt <= 0.0 {
+                continue;
+            }
+            let scale = if above {
+                thick * re_m02
+            } else {
+                thick * MIN_TURBULENT_REYNOLDS_M02
+            };
+            let ds_weight = 2.5 * factor * dt; // ds = 5 t⁴ dt, the rule on [−1, 1] halved
+            for (x, wt) in nodes.iter().zip(weights) {
+                let t = p0 + 0.5 * dt * (1.0 + x);
+                let t4 = (t * t) * (t * t);
+                let s = t4 * t;
+                // δ = scale · t⁴ above the floor, scale · t⁵ below it.
+                let delta = if above { scale * t4 } else { scale * s };
+                let radius = match cap_radius {
+                    Some(r) => (s * (2.0 * r - s)).max(0.0).sqrt(),
+                    None => c0 + c1 * s,
+                };
+                let vc = if blunted {
+                    l.v_sharp + l.v_blunt_excess * (-s * l.inv_swallow_m).exp()
+                } else {
+                    1.0
+                };
+                let w = radius * vc * delta * t4 * ds_weight * wt;
+                i0 += w;
+                i1 += w * s;
+            }
         }
     }
     (i0, i1)
@@ -691,7 +741,7 @@ fn sinc(a: f64) -> f64 {
 
 /// Magnus coefficients of `body` about the cg at `s_cg_m` (m behind the nose tip).
 ///
-/// Cheap (≈ 0.5 µs): one edge estimate and 16 Gauss points per segment, no `pow` per point.
+/// Cheap (≈ 0.4 µs): one edge estimate and 8 or 16 Gauss points per segment piece, no `pow` per point.
 /// Finite for any α_t, p, and V ≥ 0. The cap carries the forebody (cone) loading with its local
 /// radius (Vaughn & Reis give no separate sphere loading; its share is below 1e-4 for the
 /// baseline vehicle).
@@ -901,6 +951,9 @@ mod tests {
         use crate::vehicle::AftBody;
         let bodies = [
             BodyShape::sphere_cone_cylinder(0.1, 10.0, 0.13, 10f64.to_radians()).expect("body"),
+            // Small noses: the blunting factor decays within the first part of the cone.
+            BodyShape::sphere_cone_cylinder(0.1, 10.0, 0.01, 10f64.to_radians()).expect("body"),
+            BodyShape::sphere_cone_cylinder(0.1, 10.0, 0.001, 20f64.to_radians()).expect("body"),
             BodyShape::with_aft_body(
                 0.1,
                 10.0,
@@ -917,10 +970,14 @@ mod tests {
         ];
         let opts = MagnusOptions::default();
         // (density, temperature, tolerance): sea level, Re·s floor inside the cylinder, 80 km.
+        // The model splits its segments at the floor's kink and is exact there (the reference's
+        // composite rule has the kink inside one panel: 1e-8 in the middle case); the 8-point
+        // rule on the blunted nose cone gives up to 2e-8 (the issue's limit for the Magnus
+        // model is 0.5 %).
         for (rho, t, tol) in [
-            (1.225, 288.15, 1e-9),
-            (3.4e-4, 250.0, 2e-4),
-            (1.8e-5, 198.6, 1e-9),
+            (1.225, 288.15, 4e-8),
+            (3.4e-4, 250.0, 4e-8),
+            (1.8e-5, 198.6, 4e-8),
         ] {
             for body in &bodies {
                 let cond = MagnusCondition {
@@ -951,6 +1008,12 @@ mod tests {
         assert_relative_eq!(
             MIN_TURBULENT_REYNOLDS.powf(-0.2),
             MIN_TURBULENT_REYNOLDS_M02,
+            max_relative = 1e-15
+        );
+        assert_eq!(FRAC_1_SQRT_3, 1.0 / 3f64.sqrt());
+        assert_relative_eq!(
+            MIN_TURBULENT_REYNOLDS.powf(0.2),
+            MIN_TURBULENT_REYNOLDS_P02,
             max_relative = 1e-15
         );
     }

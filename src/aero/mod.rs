@@ -23,6 +23,7 @@ pub mod newtonian;
 pub mod shared_tables;
 pub mod surface;
 pub mod table;
+pub mod turbulent_moments;
 pub mod validity;
 
 pub use validity::{AeroDiagnostics, Validity};

@@ -198,37 +198,66 @@ impl<const K: usize> CoefficientTable<K> {
         }
     }
 
-    /// Spline value and α-derivative on one α line.
-    fn along_alpha(&self, line: usize, a: f64) -> ([f64; K], [f64; K]) {
+    /// Where α falls on the α axis: the interval i and the spline weights (t₁, t₂, h), the same
+    /// for every line of the table (one search per [`Self::eval`]).
+    #[inline]
+    fn locate_alpha(&self, a: f64) -> AlphaLocation {
         let na = self.alpha.len();
-        let base = line * na;
-        let x = &self.alpha.nodes;
-        let mut v = [0.0; K];
-        let mut dv = [0.0; K];
         if na == 1 {
-            return (self.values[base], dv);
+            return AlphaLocation {
+                i: 0,
+                t1: 1.0,
+                t2: 0.0,
+                h: 0.0,
+            };
         }
+        let x = &self.alpha.nodes;
         let a = a.clamp(x[0], x[na - 1]);
         let i = (x.partition_point(|&t| t <= a).max(1) - 1).min(na - 2);
         let h = x[i + 1] - x[i];
-        let t1 = (x[i + 1] - a) / h;
-        let t2 = (a - x[i]) / h;
+        AlphaLocation {
+            i,
+            t1: (x[i + 1] - a) / h,
+            t2: (a - x[i]) / h,
+            h,
+        }
+    }
+
+    /// Spline value and α-derivative on one α line at `loc`.
+    #[inline]
+    fn along_alpha(&self, line: usize, loc: &AlphaLocation) -> ([f64; K], [f64; K]) {
+        let base = line * self.alpha.len();
+        let mut v = [0.0; K];
+        let mut dv = [0.0; K];
+        if self.alpha.len() == 1 {
+            return (self.values[base], dv);
+        }
+        let AlphaLocation { i, t1, t2, h } = *loc;
+        let (c0, c1) = (
+            (t1 * t1 * t1 - t1) * h * h / 6.0,
+            (t2 * t2 * t2 - t2) * h * h / 6.0,
+        );
+        let (d0, d1) = (
+            -(3.0 * t1 * t1 - 1.0) * h / 6.0,
+            (3.0 * t2 * t2 - 1.0) * h / 6.0,
+        );
+        let (y0s, y1s) = (&self.values[base + i], &self.values[base + i + 1]);
+        let (m0s, m1s) = (&self.second[base + i], &self.second[base + i + 1]);
         for k in 0..K {
-            let (y0, y1) = (self.values[base + i][k], self.values[base + i + 1][k]);
-            let (m0, m1) = (self.second[base + i][k], self.second[base + i + 1][k]);
-            v[k] = t1 * y0
-                + t2 * y1
-                + ((t1 * t1 * t1 - t1) * m0 + (t2 * t2 * t2 - t2) * m1) * h * h / 6.0;
-            dv[k] = (y1 - y0) / h
-                + (-(3.0 * t1 * t1 - 1.0) * m0 + (3.0 * t2 * t2 - 1.0) * m1) * h / 6.0;
+            let (y0, y1, m0, m1) = (y0s[k], y1s[k], m0s[k], m1s[k]);
+            v[k] = t1 * y0 + t2 * y1 + c0 * m0 + c1 * m1;
+            dv[k] = (y1 - y0) / h + d0 * m0 + d1 * m1;
         }
         (v, dv)
     }
 
-    /// Interpolated values and their α-derivatives at (α_t, Mach, nose radius).
+    /// Interpolated values and their α-derivatives at (α_t, Mach, nose radius). Inlined, so a
+    /// caller that drops the derivatives does not compute them.
+    #[inline]
     pub fn eval(&self, alpha: f64, mach: f64, nose_radius: f64) -> ([f64; K], [f64; K]) {
         let (im, fm) = self.mach.locate(mach);
         let (ir, fr) = self.nose_radius.locate(nose_radius);
+        let loc = self.locate_alpha(alpha);
         let nm = self.mach.len();
         let mut v = [0.0; K];
         let mut dv = [0.0; K];
@@ -243,7 +272,7 @@ impl<const K: usize> CoefficientTable<K> {
                 continue;
             }
             let (r, m) = (r.min(self.nose_radius.len() - 1), m.min(nm - 1));
-            let (cv, cdv) = self.along_alpha(r * nm + m, alpha);
+            let (cv, cdv) = self.along_alpha(r * nm + m, &loc);
             for k in 0..K {
                 v[k] += w * cv[k];
                 dv[k] += w * cdv[k];
@@ -251,6 +280,15 @@ impl<const K: usize> CoefficientTable<K> {
         }
         (v, dv)
     }
+}
+
+/// A point on the α axis of a [`CoefficientTable`]: interval and cubic-spline weights.
+#[derive(Debug, Clone, Copy)]
+struct AlphaLocation {
+    i: usize,
+    t1: f64,
+    t2: f64,
+    h: f64,
 }
 
 #[cfg(test)]

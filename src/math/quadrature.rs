@@ -66,6 +66,46 @@ pub struct FixedRule<const N: usize> {
     pub weights: [f64; N],
 }
 
+/// The 4-point Gauss–Legendre rule (exact to degree 7).
+pub const GAUSS_LEGENDRE_4: FixedRule<4> = FixedRule {
+    nodes: [
+        -0.861_136_311_594_052_6,
+        -0.339_981_043_584_856_26,
+        0.339_981_043_584_856_26,
+        0.861_136_311_594_052_6,
+    ],
+    weights: [
+        0.347_854_845_137_453_57,
+        0.652_145_154_862_546_4,
+        0.652_145_154_862_546_4,
+        0.347_854_845_137_453_57,
+    ],
+};
+
+/// The 8-point Gauss–Legendre rule (exact to degree 15).
+pub const GAUSS_LEGENDRE_8: FixedRule<8> = FixedRule {
+    nodes: [
+        -0.960_289_856_497_536_2,
+        -0.796_666_477_413_626_7,
+        -0.525_532_409_916_329,
+        -0.183_434_642_495_649_78,
+        0.183_434_642_495_649_78,
+        0.525_532_409_916_329,
+        0.796_666_477_413_626_7,
+        0.960_289_856_497_536_2,
+    ],
+    weights: [
+        0.101_228_536_290_377_06,
+        0.222_381_034_453_374_43,
+        0.313_706_645_877_886_9,
+        0.362_683_783_378_361_66,
+        0.362_683_783_378_361_66,
+        0.313_706_645_877_886_9,
+        0.222_381_034_453_374_43,
+        0.101_228_536_290_377_06,
+    ],
+};
+
 /// The 16-point Gauss–Legendre rule (exact to degree 31).
 pub const GAUSS_LEGENDRE_16: FixedRule<16> = FixedRule {
     nodes: [
@@ -174,6 +214,33 @@ mod tests {
             assert!((w[4 - i] - tab_w[i]).abs() < 1e-15);
         }
         assert_eq!(x[2], 0.0);
+    }
+
+    #[test]
+    fn fixed_4_and_8_point_rules_equal_the_computed_ones() {
+        // numpy.polynomial.legendre.leggauss(4) and (8), to the last digit.
+        let (x, w) = rule(4);
+        for i in 0..4 {
+            assert!(
+                (GAUSS_LEGENDRE_4.nodes[i] - x[i]).abs() <= 1e-15,
+                "node {i}"
+            );
+            assert!(
+                (GAUSS_LEGENDRE_4.weights[i] - w[i]).abs() <= 1e-15,
+                "weight {i}"
+            );
+        }
+        let (x, w) = rule(8);
+        for i in 0..8 {
+            assert!(
+                (GAUSS_LEGENDRE_8.nodes[i] - x[i]).abs() <= 1e-15,
+                "node {i}"
+            );
+            assert!(
+                (GAUSS_LEGENDRE_8.weights[i] - w[i]).abs() <= 1e-15,
+                "weight {i}"
+            );
+        }
     }
 
     #[test]
