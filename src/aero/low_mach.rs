@@ -160,15 +160,25 @@ pub fn crossflow_drag_coefficient(mach_c: f64, reynolds_c: f64, reynolds_effect:
     } else {
         crossflow_cd_supersonic(m)
     };
-    if !reynolds_effect || m >= 0.6 {
+    if !reynolds_effect || m >= CROSSFLOW_REYNOLDS_MAX_MACH {
         return base;
     }
     let re = reynolds_c.abs().max(1.0);
-    let t = smoothstep((re.ln() - 2.0e5f64.ln()) / (3.5e6f64.ln() - 2.0e5f64.ln()));
+    // The smoothstep is 0 up to Re_c = 2e5 and 1 from 3.5e6: the logarithm only between.
+    let t = if re <= 2.0e5 {
+        0.0
+    } else if re >= 3.5e6 {
+        1.0
+    } else {
+        smoothstep((re.ln() - 2.0e5f64.ln()) / (3.5e6f64.ln() - 2.0e5f64.ln()))
+    };
     let k = 1.0 - t * (1.0 - CROSSFLOW_CD_TRANSCRITICAL / CROSSFLOW_CD_SUBCRITICAL);
     let w = 1.0 - smoothstep((m - 0.3) / 0.3);
     base * (1.0 - w * (1.0 - k))
 }
+
+/// Crossflow Mach number from which C_dc has no Reynolds-number effect.
+const CROSSFLOW_REYNOLDS_MAX_MACH: f64 = 0.6;
 
 /// Crossflow finite-length factor η at crossflow Mach `mach_c` for subsonic value `eta_sub`.
 pub fn crossflow_factor(mach_c: f64, eta_sub: f64) -> f64 {
@@ -231,6 +241,11 @@ pub struct LowMachModel {
     /// 1 − (r_t/r_b)²: the cone frustum's frontal area over the reference area.
     cone_annulus: f64,
     pieces: Vec<Piece>,
+    /// The quadrature stations of the unsplit pieces (the crossflow integral without rotation,
+    /// where c(s) is the same at every station).
+    stations: Vec<Station>,
+    /// ∫ 2r (s − x_cg) ds over those stations, m³ (the crossflow moment arm without rotation).
+    planform_moment_m3: f64,
     /// Taylor–Maccoll cone C_p at Mach nodes (attached from the first node on).
     cone_nodes: Vec<(f64, f64)>,
 }
@@ -289,6 +304,8 @@ impl LowMachModel {
             },
             cone_annulus: 1.0 - (r_t / rb).powi(2),
             pieces,
+            stations: Vec::new(),
+            planform_moment_m3: 0.0,
             cone_nodes: Vec::new(),
         };
         let (mut vol, mut ap, mut ap1) = (0.0, 0.0, 0.0);
@@ -305,6 +322,12 @@ impl LowMachModel {
         }
         m.volume_m3 = vol;
         m.planform_area_m2 = ap;
+        m.stations = m.stations_all();
+        m.planform_moment_m3 = m
+            .stations
+            .iter()
+            .map(|st| 2.0 * st.r * st.w * (st.s - cg_from_nose_m))
+            .sum();
         m.planform_centroid_m = if ap > 0.0 { ap1 / ap } else { 0.0 };
         m.base_area_ratio = std::f64::consts::PI * r_end * r_end / a_ref;
         m.cone_nodes =
@@ -489,6 +512,9 @@ impl LowMachModel {
         let vp = Vector3::new(0.0, v_perp.y, v_perp.z);
         let bp = Vector3::new(0.0, b.y, b.z);
         let b2 = bp.norm_squared();
+        if b2 == 0.0 {
+            return self.uniform_crossflow(&vp, density_kg_m3, speed_of_sound_m_s, viscosity_pa_s);
+        }
         // Station of the smallest |c(s)| (a quadrature break).
         let s_star = if b2 > 0.0 {
             Some(self.cg_from_nose_m + vp.dot(&bp) / b2)
@@ -532,6 +558,45 @@ impl LowMachModel {
             }
         }
         Wrench::new(force, moment)
+    }
+
+    /// [`Self::crossflow`] without rotation: c(s) = v_⊥ at every station, so M_c and η are the
+    /// same along the body, and so is C_dc unless its Reynolds-number effect applies (then
+    /// evaluated per station). Same stations and sums as the general case.
+    fn uniform_crossflow(
+        &self,
+        vp: &Vector3<f64>,
+        density_kg_m3: f64,
+        speed_of_sound_m_s: f64,
+        viscosity_pa_s: f64,
+    ) -> Wrench {
+        let cn = vp.norm();
+        if cn <= 0.0 {
+            return Wrench::new(Vector3::zeros(), Vector3::zeros());
+        }
+        let mc = if speed_of_sound_m_s > 0.0 {
+            cn / speed_of_sound_m_s
+        } else {
+            0.0
+        };
+        let eta = crossflow_factor(mc, self.options.crossflow_factor);
+        let k = -0.5 * density_kg_m3 * eta * cn;
+        let re_on = self.options.crossflow_reynolds;
+        // (∫ C_dc 2r ds, ∫ C_dc 2r (s − x_cg) ds) over the stations.
+        let (area, first) = if !re_on || mc >= CROSSFLOW_REYNOLDS_MAX_MACH {
+            let cd = crossflow_drag_coefficient(mc, 0.0, false);
+            (cd * self.planform_area_m2, cd * self.planform_moment_m3)
+        } else {
+            let mu = viscosity_pa_s.max(1e-30);
+            self.stations.iter().fold((0.0, 0.0), |(a, f), st| {
+                let re = density_kg_m3 * cn * 2.0 * st.r / mu;
+                let w = crossflow_drag_coefficient(mc, re, true) * 2.0 * st.r * st.w;
+                (a + w, f + w * (st.s - self.cg_from_nose_m))
+            })
+        };
+        let force = vp * (k * area);
+        let m = k * first;
+        Wrench::new(force, Vector3::new(0.0, m * vp.z, -m * vp.y))
     }
 
     /// Loads of the low-speed model by contribution (pressure, damping; no Magnus, no friction),
@@ -714,6 +779,35 @@ mod tests {
             let a = crossflow_drag_coefficient(m - 1e-9, 1e5, true);
             let b = crossflow_drag_coefficient(m + 1e-9, 1e5, true);
             assert!((a - b).abs() < 1e-6, "{m}: {a} {b}");
+        }
+    }
+
+    #[test]
+    fn crossflow_without_rotation_is_the_limit_of_the_strip_integral() {
+        // The uniform-crossflow shortcut (ω_⊥ = 0) against the general strip integral at a
+        // rotation too small to matter (|ω_⊥| L / |v_⊥| ≈ 1e-10, its own effect ≈ 1e-10
+        // relative), both regimes of C_dc: with the Reynolds effect (slow crossflow) and
+        // without it (M_c ≥ 0.6).
+        let body =
+            BodyShape::sphere_cone_cylinder(0.1, 10.0, 0.13, 10f64.to_radians()).expect("body");
+        let m = LowMachModel::new(&body, 0.6, LowMachOptions::default(), 5.0);
+        let (rho, a, mu) = (1.2, 340.0, 1.8e-5);
+        for vp in [
+            Vector3::new(0.0, 3.0, -40.0),
+            Vector3::new(0.0, 300.0, 150.0),
+        ] {
+            let tiny = Vector3::new(0.0, 1e-10 * vp.norm(), 0.0);
+            let exact = m.crossflow(&vp, &Vector3::zeros(), rho, a, mu);
+            let strip = m.crossflow(&vp, &tiny, rho, a, mu);
+            let close = |x: &Vector3<f64>, y: &Vector3<f64>| (x - y).norm() <= 1e-8 * y.norm();
+            assert!(
+                close(&exact.force_n, &strip.force_n),
+                "{exact:?} vs {strip:?}"
+            );
+            assert!(
+                close(&exact.moment_nm, &strip.moment_nm),
+                "{exact:?} vs {strip:?}"
+            );
         }
     }
 

@@ -765,22 +765,27 @@ pub fn evaluate(cond: &ThermalCondition, opts: &ThermalOptions) -> ThermalState 
             q_cold * convective::hot_wall_factor(air_enthalpy_j_kg(t), h0) + q_rad
                 - eps * blackbody_flux_w_m2(t)
         };
-        let t_eq = if balance(t_w) >= 0.0 || eps <= 0.0 {
+        let (b0, bw) = (balance(0.0), balance(t_w));
+        let t_eq = if bw >= 0.0 || eps <= 0.0 {
             t_w
+        } else if b0 <= 0.0 {
+            0.0 // nothing heats the wall
         } else {
-            let (mut lo, mut hi) = (0.0_f64, t_w);
-            for _ in 0..100 {
-                let mid = 0.5 * (lo + hi);
-                if balance(mid) > 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-                if hi - lo <= 1e-12 * t_w {
-                    break;
-                }
-            }
-            0.5 * (lo + hi)
+            // The balance falls with T (the hot-wall factor falls, the emission rises): one
+            // root in (0, T_w), by regula falsi (Illinois) to the rounding of the balance.
+            let scale = b0 + eps * blackbody_flux_w_m2(t_w);
+            crate::math::roots::illinois(
+                balance,
+                0.0,
+                t_w,
+                b0,
+                bw,
+                crate::math::roots::Tolerance {
+                    x: 1e-12 * t_w,
+                    f: 1e-14 * scale,
+                    max_iterations: 200,
+                },
+            )
         };
         let q_conv = q_cold * convective::hot_wall_factor(air_enthalpy_j_kg(t_eq), h0);
         state.surface_temperature_k = t_eq;
