@@ -177,6 +177,9 @@ pub fn crossflow_drag_coefficient(mach_c: f64, reynolds_c: f64, reynolds_effect:
     base * (1.0 - w * (1.0 - k))
 }
 
+/// Quadrature stations per body piece in the crossflow integral (the 16-point rule).
+const STATIONS_PER_PIECE: usize = GAUSS_LEGENDRE_16.nodes.len();
+
 /// Crossflow Mach number from which C_dc has no Reynolds-number effect.
 const CROSSFLOW_REYNOLDS_MAX_MACH: f64 = 0.6;
 
@@ -342,6 +345,7 @@ impl LowMachModel {
 
     /// Quadrature stations of [a, b] within a piece (16-point Gauss–Legendre; the cap in its
     /// polar angle, regular at the tip), handed to `f`.
+    /// The `STATIONS_PER_PIECE` stations of `piece` between `a` and `b`.
     fn for_stations(piece: &Piece, a: f64, b: f64, mut f: impl FnMut(Station)) {
         let gl = &GAUSS_LEGENDRE_16;
         match *piece {
@@ -380,7 +384,7 @@ impl LowMachModel {
     }
 
     fn stations_all(&self) -> Vec<Station> {
-        let mut out = Vec::with_capacity(16 * self.pieces.len());
+        let mut out = Vec::with_capacity(STATIONS_PER_PIECE * self.pieces.len());
         for p in &self.pieces {
             let (a, b) = Self::span(p);
             Self::for_stations(p, a, b, |st| out.push(st));
@@ -547,14 +551,16 @@ impl LowMachModel {
             // r_p × f with r_p = −arm x̂ (f has no x component).
             moment += Vector3::new(0.0, arm * f.z, -arm * f.y);
         };
-        for p in &self.pieces {
+        // The stations of the unsplit pieces are the precomputed ones (`stations_all`).
+        let stored = self.stations.chunks_exact(STATIONS_PER_PIECE);
+        for (p, stations) in self.pieces.iter().zip(stored) {
             let (a, e) = Self::span(p);
             match s_star {
                 Some(x) if x > a && x < e => {
                     Self::for_stations(p, a, x, &mut add);
                     Self::for_stations(p, x, e, &mut add);
                 }
-                _ => Self::for_stations(p, a, e, &mut add),
+                _ => stations.iter().for_each(|st| add(*st)),
             }
         }
         Wrench::new(force, moment)
