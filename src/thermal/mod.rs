@@ -772,20 +772,47 @@ pub fn evaluate(cond: &ThermalCondition, opts: &ThermalOptions) -> ThermalState 
             0.0 // nothing heats the wall
         } else {
             // The balance falls with T (the hot-wall factor falls, the emission rises): one
-            // root in (0, T_w), by regula falsi (Illinois) to the rounding of the balance.
-            let scale = b0 + eps * blackbody_flux_w_m2(t_w);
-            crate::math::roots::illinois(
-                balance,
-                0.0,
-                t_w,
-                b0,
-                bw,
-                crate::math::roots::Tolerance {
-                    x: 1e-12 * t_w,
-                    f: 1e-14 * scale,
-                    max_iterations: 200,
-                },
-            )
+            // root in (0, T_w). Newton's method from the emission-only bound T⁴ = b(0)/(εσ),
+            // at or above the root, where the balance is concave (−εσT⁴, minus a linear term
+            // up to the clamp of the hot-wall factor): monotone from above, 4–6 iterations;
+            // safeguarded by the bracket (bisection if an iterate leaves it).
+            let slope = |t: f64| {
+                let hwf = 1.0 - air_enthalpy_j_kg(t) / h0;
+                let dhwf = if h0 > 0.0 && hwf > 0.0 && hwf < 1.0 {
+                    -convective::AIR_CP_J_KG_K / h0
+                } else {
+                    0.0
+                };
+                q_cold * dhwf - 4.0 * eps * STEFAN_BOLTZMANN_W_M2_K4 * t * t * t
+            };
+            let (mut lo, mut hi) = (0.0, t_w);
+            let mut t = (b0 / (eps * STEFAN_BOLTZMANN_W_M2_K4))
+                .sqrt()
+                .sqrt()
+                .min(t_w);
+            for _ in 0..100 {
+                let g = balance(t);
+                if g == 0.0 {
+                    break;
+                }
+                if g > 0.0 {
+                    lo = t;
+                } else {
+                    hi = t;
+                }
+                let newton = t - g / slope(t);
+                let next = if newton > lo && newton < hi {
+                    newton
+                } else {
+                    0.5 * (lo + hi)
+                };
+                let done = (next - t).abs() <= 1e-14 * t_w || hi - lo <= 1e-14 * t_w;
+                t = next;
+                if done {
+                    break;
+                }
+            }
+            t
         };
         let q_conv = q_cold * convective::hot_wall_factor(air_enthalpy_j_kg(t_eq), h0);
         state.surface_temperature_k = t_eq;
