@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HyperSpin" instantiationToken="{785e79fd-f188-37a6-7a39-07c60c3666a1}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="fmi-glue" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HyperSpin" instantiationToken="{a79548a9-3b5f-6f16-f11d-01adbcebe704}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="fmi-glue" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HyperSpin" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" mightReturnEarlyFromDoStep="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -165,6 +165,7 @@
     <EnumerationType name="SolverMethod" description="Integration method">
       <Item name="dopri54" value="1" description="Dormand-Prince 5(4), adaptive step"/>
       <Item name="rk4" value="2" description="classical RK4 with the fixed step solver.max_step"/>
+      <Item name="dop853" value="3" description="Dormand-Prince 8(5,3), adaptive step (DOP853)"/>
     </EnumerationType>
     <EnumerationType name="ControlFrame" description="Frame in which the control force and moment inputs are read">
       <Item name="body" value="1" description="body axes (x forward, y starboard, z down; rotate with the spin)"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{785e79fd-f188-37a6-7a39-07c60c3666a1}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="fmi-glue" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HyperSpin" guid="{a79548a9-3b5f-6f16-f11d-01adbcebe704}" description="6-DOF atmospheric transit of a hypersonic, axisymmetric, spin-stabilized vehicle over a rotating Earth (after Kaloupis)" author="HyperSpin developers" version="0.1.0" generationTool="fmi-glue" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HyperSpin" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -198,6 +198,7 @@
       <Enumeration>
         <Item name="dopri54" value="1" description="Dormand-Prince 5(4), adaptive step"/>
         <Item name="rk4" value="2" description="classical RK4 with the fixed step solver.max_step"/>
+        <Item name="dop853" value="3" description="Dormand-Prince 8(5,3), adaptive step (DOP853)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="ControlFrame" description="Frame in which the control force and moment inputs are read">

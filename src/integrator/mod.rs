@@ -1,9 +1,11 @@
-//! Single-step ODE integrators: adaptive Dormand–Prince 5(4) and fixed-step classical RK4.
+//! Single-step ODE integrators: adaptive Dormand–Prince 5(4) and 8(5,3), fixed-step classical RK4.
 //!
 //! Only single-step methods are offered: the state at a communication point is then the complete
 //! solver memory (plus the proposed next step size), which is what FMU state save/restore and a
 //! variable communication step need. The integrators know nothing of the vehicle: they step any
 //! [`OdeSystem`].
+
+pub mod dop853;
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -25,6 +27,9 @@ crate::choice_enum! {
         /// Classical fourth-order Runge–Kutta with a fixed step (the last step of an interval is
         /// shortened to land exactly on its end).
         Rk4 = 2 => ("rk4", "classical RK4 with the fixed step solver.max_step"),
+        /// Dormand–Prince 8(5,3), adaptive step (Hairer's DOP853: Hairer, Nørsett & Wanner,
+        /// *Solving ODEs I*, §II.10): fewer right-hand sides than 5(4) at tight tolerances.
+        DormandPrince853 = 3 => ("dop853", "Dormand-Prince 8(5,3), adaptive step (DOP853)"),
     }
 }
 
@@ -212,6 +217,29 @@ fn error_norm<const N: usize>(
     ((sum / controlled(atol)).sqrt(), worst_i)
 }
 
+/// The error norm of DOP853 (Hairer et al., §II.10, and their code `dop853.f`): the 5th-order
+/// estimate `err5` scaled by the 3rd-order one `err3`, ‖e₅‖² / √(‖e₅‖² + 0.01 ‖e₃‖²) in the
+/// weighted RMS norm of [`error_norm`] (an 8th-order-like estimate that stays reliable at large
+/// steps), and the component with the largest weighted 5th-order error.
+fn dop853_error_norm<const N: usize>(
+    err5: &SVector<f64, N>,
+    err3: &SVector<f64, N>,
+    y0: &SVector<f64, N>,
+    y1: &SVector<f64, N>,
+    atol: &SVector<f64, N>,
+    rtol: f64,
+) -> (f64, usize) {
+    let (e5, worst) = error_norm(err5, y0, y1, atol, rtol);
+    let (e3, _) = error_norm(err3, y0, y1, atol, rtol);
+    let deno = e5 * e5 + 0.01 * e3 * e3;
+    let err = if deno > 0.0 {
+        e5 * e5 / deno.sqrt()
+    } else {
+        e5
+    };
+    (err, worst)
+}
+
 /// A step that was accepted: (t0, y0) → (t1, y1).
 pub struct AcceptedStep<'a, const N: usize> {
     pub t0: f64,
@@ -361,7 +389,16 @@ where
             *h_proposal = h_fixed;
             Ok((t_end, y))
         }
-        Method::DormandPrince54 => {
+        Method::DormandPrince54 | Method::DormandPrince853 => {
+            let high = settings.method == Method::DormandPrince853;
+            // Step-size exponent 1/(q + 1) of the error estimate's order q, and the bounds of
+            // the step ratio (Hairer et al.'s codes: dopri5 0.2 … 5 with 1/5, dop853 1/3 … 6
+            // with 1/8).
+            let (expo, fac_min, fac_max) = if high {
+                (-1.0 / 8.0, 1.0 / 3.0, 6.0)
+            } else {
+                (-0.2, 0.2, 5.0)
+            };
             let rtol = settings.relative_tolerance;
             let atol = atol_scale * rtol;
             let h_max = settings.max_step_s;
@@ -378,7 +415,7 @@ where
             let mut h = if *h_proposal > 0.0 {
                 *h_proposal
             } else {
-                initial_step(sys, t, &y, &k1, &atol, rtol, h_max, stats)
+                initial_step(sys, t, &y, &k1, &atol, rtol, h_max, -expo, stats)
             };
             h = h.min(h_max);
             let budget = settings.step_budget(span);
@@ -404,9 +441,17 @@ where
                 // Stretch slightly to avoid a sliver step; never beyond t_end.
                 let last = h >= remaining * (1.0 - 1e-10);
                 let h_try = if last { remaining } else { h };
-                let (y1, k7, err_vec) = dopri_step(sys, t, &y, &k1, h_try);
-                stats.evaluations += 6;
-                let (err, worst) = error_norm(&err_vec, &y, &y1, &atol, rtol);
+                let (y1, k7, (err, worst)) = if high {
+                    let (y1, k13, e5, e3) = dop853::step(sys, t, &y, &k1, h_try);
+                    stats.evaluations += dop853::EVALUATIONS_PER_STEP;
+                    let norm = dop853_error_norm(&e5, &e3, &y, &y1, &atol, rtol);
+                    (y1, k13, norm)
+                } else {
+                    let (y1, k7, err_vec) = dopri_step(sys, t, &y, &k1, h_try);
+                    stats.evaluations += 6;
+                    let norm = error_norm(&err_vec, &y, &y1, &atol, rtol);
+                    (y1, k7, norm)
+                };
                 limiting = Some(worst);
                 if !err.is_finite() || !y1.iter().all(|v| v.is_finite()) {
                     stats.rejected += 1;
@@ -432,9 +477,9 @@ where
                     stats.accepted += 1;
                     let t1 = if last { t_end } else { t + h_try };
                     let fac = if err == 0.0 {
-                        5.0
+                        fac_max
                     } else {
-                        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                        (0.9 * err.powf(expo)).clamp(fac_min, fac_max)
                     };
                     let h_next = (h_try * fac).min(h_max);
                     let ctrl = observe(&AcceptedStep {
@@ -460,7 +505,7 @@ where
                     }
                 } else {
                     stats.rejected += 1;
-                    h = h_try * (0.9 * err.powf(-0.2)).clamp(0.2, 1.0);
+                    h = h_try * (0.9 * err.powf(expo)).clamp(fac_min, 1.0);
                     if h < floor && h < remaining {
                         return Err(IntegrationError::StepSizeUnderflow {
                             time_s: t,
@@ -478,7 +523,8 @@ where
     }
 }
 
-/// Starting step (Hairer et al., §II.4, "automatic step size selection").
+/// Starting step (Hairer et al., §II.4, "automatic step size selection"); `exponent` is
+/// 1/(q + 1) for the method's error order q.
 #[allow(clippy::too_many_arguments)]
 fn initial_step<const N: usize, S: OdeSystem<N>>(
     sys: &S,
@@ -488,6 +534,7 @@ fn initial_step<const N: usize, S: OdeSystem<N>>(
     atol: &SVector<f64, N>,
     rtol: f64,
     h_max: f64,
+    exponent: f64,
     stats: &mut StepStatistics,
 ) -> f64 {
     let sc = |i: usize| atol[i] + rtol * y[i].abs();
@@ -516,7 +563,7 @@ fn initial_step<const N: usize, S: OdeSystem<N>>(
     let h1 = if d1.max(d2) <= 1e-15 {
         (h0 * 1e-3).max(1e-6)
     } else {
-        (0.01 / d1.max(d2)).powf(0.2)
+        (0.01 / d1.max(d2)).powf(exponent)
     };
     (100.0 * h0).min(h1).min(h_max)
 }
@@ -567,6 +614,63 @@ mod tests {
         // Analytic reference: y = cos(2t). Global error should be a small multiple of rtol.
         let y = run(Method::DormandPrince54, 1e-10, 1.0, 10.0);
         assert!((y[0] - (20.0f64).cos()).abs() < 1e-8, "{}", y[0]);
+    }
+
+    #[test]
+    fn dop853_meets_tolerance_on_oscillator_with_fewer_evaluations() {
+        // Analytic reference y = cos(2t); at rtol 1e-10 the 8th-order pair needs fewer
+        // right-hand sides than the 5(4) pair for the same error bound.
+        let sys = Oscillator { omega: 2.0 };
+        let cost = |method| {
+            let s = SolverSettings {
+                method,
+                relative_tolerance: 1e-10,
+                max_step_s: 1.0,
+                max_steps_per_second: 1e6,
+            };
+            let (mut hp, mut st) = (0.0, StepStatistics::default());
+            let y0 = Vector2::new(1.0, 0.0);
+            let scale = Vector2::new(1.0, 1.0);
+            let (_, y) = integrate(&sys, &s, &scale, 0.0, y0, 10.0, &mut hp, &mut st, |_| {
+                Control::Continue
+            })
+            .unwrap();
+            assert!((y[0] - 20f64.cos()).abs() < 1e-8, "{method:?}: {}", y[0]);
+            st.evaluations
+        };
+        let (dp5, dp8) = (
+            cost(Method::DormandPrince54),
+            cost(Method::DormandPrince853),
+        );
+        assert!(2 * dp8 < dp5, "dop853 {dp8} vs dopri5 {dp5} evaluations");
+    }
+
+    #[test]
+    fn dop853_step_is_eighth_order() {
+        // Fixed steps of the 8th-order solution: halving h cuts the global error by ≈ 2⁸ = 256
+        // (order 8; Hairer et al., §II.10), and the 5th-order error estimate of one step by
+        // ≈ 2⁶ (the local error of the embedded 5th-order solution, O(h⁶)).
+        let sys = Oscillator { omega: 2.0 };
+        let global = |h: f64| {
+            let (mut t, mut y) = (0.0, Vector2::new(1.0, 0.0));
+            let n = (2.0 / h).round() as usize;
+            for _ in 0..n {
+                let k1 = sys.derivative(t, &y);
+                y = dop853::step(&sys, t, &y, &k1, h).0;
+                t += h;
+            }
+            (y[0] - 4f64.cos()).abs()
+        };
+        let ratio = global(0.2) / global(0.1);
+        assert!((200.0..320.0).contains(&ratio), "global ratio {ratio}");
+        let y0 = Vector2::new(1.0, 0.0);
+        let k1 = sys.derivative(0.0, &y0);
+        let local = |h: f64| dop853::step(&sys, 0.0, &y0, &k1, h).2.norm();
+        let ratio = local(0.2) / local(0.1);
+        assert!(
+            (50.0..80.0).contains(&ratio),
+            "5th-order estimate ratio {ratio}"
+        );
     }
 
     #[test]

@@ -22,6 +22,7 @@ pub fn locate_impact(
         match settings.method {
             Method::Rk4 => integrator::rk4_step(body, t0, y0, h),
             Method::DormandPrince54 => integrator::dopri_step(body, t0, y0, &k1, h).0,
+            Method::DormandPrince853 => integrator::dop853::step(body, t0, y0, &k1, h).0,
         }
     };
     let altitude = |y: &StateVector, t: f64| body.kinematics(t, y).geodetic.altitude_m;

@@ -43,7 +43,7 @@ SWITCH_ITEMS: Dict[str, Dict[str, int]] = {
     "aero.magnus.reference_temperature": {"edge_mach": 1, "free_stream_mach": 2},
     "environment.atmosphere": {"us1976": 1, "exponential": 2, "constant_sea_level": 3},
     "environment.earth": {"wgs84_j2": 1, "sphere_rotating": 2, "sphere_fixed": 3},
-    "solver.method": {"dopri54": 1, "rk4": 2},
+    "solver.method": {"dopri54": 1, "rk4": 2, "dop853": 3},
     "thermal.shock_density": {"perfect_gas_shock": 1, "equation_of_state": 2},
 }
 

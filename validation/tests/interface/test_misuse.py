@@ -241,7 +241,7 @@ def test_non_finite_input_rejected(slave, real_outputs, value):
         pytest.param({"aero.model": -1}, ["aero.model"], -1, (), id="negative-aero-model"),
         pytest.param({"environment.earth": 0}, ["environment.earth"], 0, (), id="unknown-earth"),
         pytest.param({"environment.atmosphere": 9}, ["environment.atmosphere"], 9, (), id="unknown-atmosphere"),
-        pytest.param({"solver.method": 3}, ["solver.method"], 3, (), id="unknown-solver"),
+        pytest.param({"solver.method": 4}, ["solver.method"], 4, (), id="unknown-solver"),
         pytest.param({"solver.relative_tolerance": -1e-9}, ["solver.relative_tolerance"], -1e-9, (), id="neg-tol"),
     ],
 )

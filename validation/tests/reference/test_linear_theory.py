@@ -117,6 +117,19 @@ def test_308_spinning_stable(fmu_path):
     assert ok, "\n".join(lines)
 
 
+def test_308_spinning_stable_dop853(fmu_path):
+    """The same worked .308 case with solver.method = dop853 (Dormand-Prince 8(5,3)): both modes
+    within the §2 tolerances of linear theory, as with the default 5(4) pair."""
+    th = theory(CASE_308)
+    modes, resid = run_and_fit(fmu_path, CASE_308, stop_time=0.1, dt=1e-4,
+                               **{"solver.method": "dop853"})
+    assert resid < FIT_RESIDUAL_MAX, f"two-mode fit residual {resid:.2e}"
+    ok, lines = compare(modes, [("fast", th["roots"][0]), ("slow", th["roots"][1])],
+                        abs(th["roots"][0].real), ".308 dop853")
+    print("\n".join(lines), f"\nfit residual {resid:.2e}")
+    assert ok, "\n".join(lines)
+
+
 def test_nonspinning_static_stable(fmu_path):
     """p = 0, C_Malpha < 0: two modes of equal and opposite frequency ±sqrt(-M) V/d, equal damping -H/2 V/d."""
     case = dict(CASE_308, p=0.0, cm_alpha=-2.63)
