@@ -1,12 +1,14 @@
 //! Whole-run timing through the FMU's C API (the `fmi` crate loads the packaged FMU and calls its
 //! exported functions), one or more FMUs side by side in the same process, rounds interleaved.
 //!
-//! `cargo run --release --example whole_run -- [LABEL=]FMU... [reps=N] [case=default|climb_7_3|all]`
+//! `cargo run --release --example whole_run -- [LABEL=]FMU... [reps=N] [case=default|climb_7_3|climb_7_3_dop853|all]`
 //!
 //! * `default`: the default case (the thesis baseline transit), 0–60 s or until impact;
 //! * `climb_7_3`: the stable §7.3 climb at 12 000 rad/s (`vehicle.length_to_diameter` 6.5,
 //!   `vehicle.cg_to_length` 0.6, `vehicle.nose_radius_ratio` 0.2, `initial.roll_rate` 12 000),
-//!   0–60 s (issue 13, item 6).
+//!   0–60 s (issue 13, item 6);
+//! * `climb_7_3_dop853`: the same with `solver.method = dop853` (not in `all`: an FMU built
+//!   before that method refuses it).
 //!
 //! Communication step 0.01 s, one `fmi2GetReal` per step. For each case and FMU: median and
 //! minimum wall time over `reps` runs (set-up included), the real-time factor at the median, and
@@ -19,27 +21,40 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
 
-/// One case: start values (name, value) and the stop time (s).
+/// One case: start values (name, value) of Reals and of Integers/Enumerations, and the stop
+/// time (s).
 struct Case {
     name: &'static str,
     start: &'static [(&'static str, f64)],
+    start_int: &'static [(&'static str, i32)],
     stop_s: f64,
 }
 
-const CASES: [Case; 2] = [
+const CLIMB_7_3: &[(&str, f64)] = &[
+    ("vehicle.length_to_diameter", 6.5),
+    ("vehicle.cg_to_length", 0.6),
+    ("vehicle.nose_radius_ratio", 0.2),
+    ("initial.roll_rate", 12000.0),
+];
+
+const CASES: [Case; 3] = [
     Case {
         name: "default",
         start: &[],
+        start_int: &[],
         stop_s: 60.0,
     },
     Case {
         name: "climb_7_3",
-        start: &[
-            ("vehicle.length_to_diameter", 6.5),
-            ("vehicle.cg_to_length", 0.6),
-            ("vehicle.nose_radius_ratio", 0.2),
-            ("initial.roll_rate", 12000.0),
-        ],
+        start: CLIMB_7_3,
+        start_int: &[],
+        stop_s: 60.0,
+    },
+    // The same climb with `solver.method = dop853` (an FMU without that method refuses it).
+    Case {
+        name: "climb_7_3_dop853",
+        start: CLIMB_7_3,
+        start_int: &[("solver.method", 3)],
         stop_s: 60.0,
     },
 ];
@@ -69,6 +84,9 @@ fn run(import: &Fmi2Import, case: &Case) -> (f64, f64) {
     Common::setup_experiment(&mut inst, None, 0.0, None).expect("setup");
     for &(r, v) in &start {
         Common::set_real(&mut inst, &[r], &[v]).expect("set start value");
+    }
+    for &(n, v) in case.start_int {
+        Common::set_integer(&mut inst, &[vr(import, n)], &[v]).expect("set start value");
     }
     Common::enter_initialization_mode(&mut inst).expect("enter init");
     Common::exit_initialization_mode(&mut inst).expect("exit init");
@@ -107,9 +125,12 @@ fn main() {
     }
     let cases: Vec<&Case> = CASES
         .iter()
-        .filter(|c| which == "all" || c.name == which)
+        .filter(|c| (which == "all" && c.start_int.is_empty()) || c.name == which)
         .collect();
-    assert!(!cases.is_empty(), "case= must be default, climb_7_3 or all");
+    assert!(
+        !cases.is_empty(),
+        "case= must be default, climb_7_3, climb_7_3_dop853 or all"
+    );
     let imports: Vec<Fmi2Import> = fmus
         .iter()
         .map(|(_, p)| fmi::import::from_path(p).unwrap_or_else(|e| panic!("import {p}: {e:?}")))

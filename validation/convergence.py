@@ -20,9 +20,13 @@ band is 0.1 %, i.e. far wider); α_total 1e-4 rad; mode frequencies 1e-4 relativ
 never decides a validation result). The real-time factor is the simulated time over the wall
 time of the run through fmpy (noisy on a shared machine: compare ratios within one run).
 
-    validation/.venv/bin/python validation/convergence.py [--fmu PATH] [--out DIR]
+    validation/.venv/bin/python validation/convergence.py [--fmu PATH] [--out DIR] [--method NAME]
 
-Writes validation/report/convergence/convergence.md and convergence.csv.
+`--method` sets solver.method (dopri54, dop853) in every run and writes convergence-METHOD.md
+and .csv; without it the FMU's default and convergence.md, .csv.
+
+Writes validation/report/convergence/convergence.md and convergence.csv (with `--method`:
+convergence-METHOD.md and .csv).
 """
 
 from __future__ import annotations
@@ -57,9 +61,10 @@ CASES = {
 }
 
 
-def run(fmu, sv, stop, dt, rtol, outputs):
+def run(fmu, sv, stop, dt, rtol, outputs, method=None):
     t0 = time.perf_counter()
-    r = simulate(fmu, {**sv, "solver.relative_tolerance": rtol}, outputs, stop_time=stop,
+    extra = {"solver.method": method} if method else {}
+    r = simulate(fmu, {**sv, **extra, "solver.relative_tolerance": rtol}, outputs, stop_time=stop,
                  output_interval=dt)
     return r, time.perf_counter() - t0
 
@@ -73,6 +78,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", default=None)
     ap.add_argument("--out", default=None)
+    ap.add_argument("--method", default=None, choices=["dopri54", "dop853"])
     args = ap.parse_args(argv)
     fmu = fmu_path(args.fmu)
     out = Path(args.out) if args.out else report_dir("convergence")
@@ -80,7 +86,7 @@ def main(argv=None) -> int:
     for case, (sv, stop, dt) in CASES.items():
         linear = case.startswith(".308")
         outputs = list(YAW_OUTPUTS) if linear else POS + VEL + ["attitude.alpha_total"]
-        runs = {tol: run(fmu, sv, stop, dt, tol, outputs) for tol in TOLERANCES}
+        runs = {tol: run(fmu, sv, stop, dt, tol, outputs, args.method) for tol in TOLERANCES}
         ref, _ = runs[1e-12]
         ref_modes = modes_of(ref) if linear else None
         for tol, (r, wall) in runs.items():
@@ -102,7 +108,8 @@ def main(argv=None) -> int:
                                                         if isinstance(v, float) and k != "rtol"), flush=True)
     cols = ["case", "rtol", "position_m", "velocity_m_s", "alpha_total_rad", "frequency_rel",
             "damping_of_sigma_f", "within", "wall_s", "real_time_factor"]
-    write_csv(out / "convergence.csv", cols, ([r.get(c, math.nan) for c in cols] for r in rows),
+    stem = f"convergence-{args.method}" if args.method else "convergence"
+    write_csv(out / f"{stem}.csv", cols, ([r.get(c, math.nan) for c in cols] for r in rows),
               optional=cols)
     # The loosest tolerance at which every case is within the accuracies (and every tighter one is).
     ok = {tol: all(r["within"] for r in rows if r["rtol"] == tol) for tol in TOLERANCES}
@@ -115,6 +122,7 @@ def main(argv=None) -> int:
     fmt = lambda x: "—" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.2e}"  # noqa: E731
     lines = ["# Solver tolerance: convergence study", "",
              provenance_line(fmu, "validation/convergence.py"), "",
+             f"Solver: {('solver.method = ' + args.method) if args.method else 'the default solver.method'}. "
              "Each case at solver.relative_tolerance 1e-5 … 1e-12, compared with its 1e-12 run at every "
              "communication point (module docs of `validation/convergence.py`). Accuracies required: "
              + ", ".join(f"{k} ≤ {v:g}" for k, v in ACCURACY.items()) + ".", "",
@@ -132,7 +140,7 @@ def main(argv=None) -> int:
              "orders of magnitude; the real-time factors measured side by side are in validation/BENCHMARKS.md. "
              "Why the default stays at 1e-9 although looser tolerances meet these accuracies: docs/model.html, "
              "\"Solver tolerance\".", ""]
-    write_text(out / "convergence.md", "\n".join(lines))
+    write_text(out / f"{stem}.md", "\n".join(lines))
     print(f"loosest tolerance within the accuracies: {chosen}")
     return 0
 
