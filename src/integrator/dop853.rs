@@ -3,6 +3,10 @@
 //! the code `dop853.f` of that book, to 30 digits): 12 stages of order 8, FSAL, with an error
 //! estimate that combines the embedded 5th- and 3rd-order solutions.
 
+// The coefficients are quoted to the source's 30 digits, beyond what an f64 holds, so that they
+// can be checked against it digit for digit.
+#![allow(clippy::excessive_precision)]
+
 use nalgebra::SVector;
 
 use super::OdeSystem;
@@ -103,7 +107,7 @@ pub const EVALUATIONS_PER_STEP: u64 = 12;
 
 /// One step of size `h` from (t, y) with k1 = f(t, y) given. Returns (y_{n+1},
 /// f(t + h, y_{n+1}), the 5th-order error vector y₈ − y₅, the 3rd-order one y₈ − y₃); the two
-/// are combined by [`super::dop853_error_norm`].
+/// are combined into one error norm by the integrator (`dop853_error_norm`).
 #[allow(clippy::type_complexity)]
 pub fn step<const N: usize, S: OdeSystem<N>>(
     sys: &S,
