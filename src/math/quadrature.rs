@@ -216,50 +216,23 @@ mod tests {
         assert_eq!(x[2], 0.0);
     }
 
-    #[test]
-    fn fixed_4_and_8_point_rules_equal_the_computed_ones() {
-        // numpy.polynomial.legendre.leggauss(4) and (8), to the last digit.
-        let (x, w) = rule(4);
-        for i in 0..4 {
-            assert!(
-                (GAUSS_LEGENDRE_4.nodes[i] - x[i]).abs() <= 1e-15,
-                "node {i}"
-            );
-            assert!(
-                (GAUSS_LEGENDRE_4.weights[i] - w[i]).abs() <= 1e-15,
-                "weight {i}"
-            );
-        }
-        let (x, w) = rule(8);
-        for i in 0..8 {
-            assert!(
-                (GAUSS_LEGENDRE_8.nodes[i] - x[i]).abs() <= 1e-15,
-                "node {i}"
-            );
-            assert!(
-                (GAUSS_LEGENDRE_8.weights[i] - w[i]).abs() <= 1e-15,
-                "weight {i}"
-            );
+    /// A fixed rule against the computed one of the same size.
+    fn check_fixed<const N: usize>(fixed: &FixedRule<N>) {
+        let (x, w) = rule(N);
+        for i in 0..N {
+            let (dx, dw) = (fixed.nodes[i] - x[i], fixed.weights[i] - w[i]);
+            assert!(dx.abs() <= 1e-15, "{N} points, node {i}: {dx:e}");
+            assert!(dw.abs() <= 1e-15, "{N} points, weight {i}: {dw:e}");
         }
     }
 
     #[test]
-    fn fixed_16_point_rule_equals_the_computed_one() {
-        // The constants are the rule to the last digit (numpy.polynomial.legendre.leggauss);
-        // the computed rule agrees to the accuracy of its Newton iteration (1e-15).
-        let (x, w) = rule(16);
-        for i in 0..16 {
-            assert!(
-                (GAUSS_LEGENDRE_16.nodes[i] - x[i]).abs() <= 1e-15,
-                "node {i}"
-            );
-            assert!(
-                (GAUSS_LEGENDRE_16.weights[i] - w[i]).abs() <= 1e-15,
-                "weight {i}: {} vs {}",
-                GAUSS_LEGENDRE_16.weights[i],
-                w[i]
-            );
-        }
+    fn fixed_rules_equal_the_computed_ones() {
+        // The constants are the rules to the last digit (numpy.polynomial.legendre.leggauss);
+        // the computed rules agree to the accuracy of their Newton iteration (1e-15).
+        check_fixed(&GAUSS_LEGENDRE_4);
+        check_fixed(&GAUSS_LEGENDRE_8);
+        check_fixed(&GAUSS_LEGENDRE_16);
     }
 
     #[test]
