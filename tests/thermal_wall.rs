@@ -222,7 +222,7 @@ fn reradiation_is_subtracted_with_radiation_off_too() {
 fn wall_in_radiative_equilibrium_where_heating_is_weak() {
     // High and slow: the absorbed heating is below ε σ (4000 K)⁴ = 1.23e7 W/m²; the wall does
     // not ablate and sits at the temperature where q_conv(T) + q_rad = ε σ T⁴ (the hot-wall
-    // Tauber flux at that T), to the root finder's tolerance (1e-14 of T_w).
+    // Tauber flux at that T), to rounding (Newton from above, docs/model.html).
     let c = at_altitude(60_000.0, 6000.0, 0.045);
     let o = ThermalOptions::default();
     let s = evaluate(&c, &o);

@@ -772,47 +772,37 @@ pub fn evaluate(cond: &ThermalCondition, opts: &ThermalOptions) -> ThermalState 
             0.0 // nothing heats the wall
         } else {
             // The balance falls with T (the hot-wall factor falls, the emission rises): one
-            // root in (0, T_w). Newton's method from the emission-only bound T⁴ = b(0)/(εσ),
-            // at or above the root, where the balance is concave (−εσT⁴, minus a linear term
-            // up to the clamp of the hot-wall factor): monotone from above, 4–6 iterations;
-            // safeguarded by the bracket (bisection if an iterate leaves it).
-            let slope = |t: f64| {
-                let hwf = 1.0 - air_enthalpy_j_kg(t) / h0;
-                let dhwf = if h0 > 0.0 && hwf > 0.0 && hwf < 1.0 {
-                    -convective::AIR_CP_J_KG_K / h0
-                } else {
-                    0.0
-                };
-                q_cold * dhwf - 4.0 * eps * STEFAN_BOLTZMANN_W_M2_K4 * t * t * t
+            // root in (0, T_w). The hot-wall factor reaches 0 at T_c = H₀/c_p (the recovery
+            // temperature of the calorically perfect gas): above it the balance is
+            // q_rad − εσT⁴ and the root is (q_rad/εσ)^¼; below it the balance
+            // q_cold (1 − T/T_c) + q_rad − εσT⁴ is smooth and concave, and Newton's method
+            // from a point at or above the root (the emission-only bound T⁴ = b(0)/(εσ), or
+            // T_c) decreases monotonically onto it.
+            let es = eps * STEFAN_BOLTZMANN_W_M2_K4;
+            let t_c = if h0 > 0.0 {
+                h0 / convective::AIR_CP_J_KG_K
+            } else {
+                0.0
             };
-            let (mut lo, mut hi) = (0.0, t_w);
-            let mut t = (b0 / (eps * STEFAN_BOLTZMANN_W_M2_K4))
-                .sqrt()
-                .sqrt()
-                .min(t_w);
-            for _ in 0..100 {
-                let g = balance(t);
-                if g == 0.0 {
-                    break;
+            if t_c < t_w && balance(t_c) > 0.0 {
+                (q_rad / es).sqrt().sqrt()
+            } else {
+                let k = if t_c > 0.0 { q_cold / t_c } else { 0.0 };
+                let mut t = (b0 / es).sqrt().sqrt().min(t_c).min(t_w);
+                for _ in 0..100 {
+                    // balance(t) ≤ 0 and the slope < 0: the step is ≥ 0.
+                    let step = balance(t) / (-k - 4.0 * es * t * t * t);
+                    let next = t - step;
+                    if !(next < t) {
+                        break; // at the root to rounding
+                    }
+                    t = next;
+                    if step <= 1e-15 * t {
+                        break;
+                    }
                 }
-                if g > 0.0 {
-                    lo = t;
-                } else {
-                    hi = t;
-                }
-                let newton = t - g / slope(t);
-                let next = if newton > lo && newton < hi {
-                    newton
-                } else {
-                    0.5 * (lo + hi)
-                };
-                let done = (next - t).abs() <= 1e-14 * t_w || hi - lo <= 1e-14 * t_w;
-                t = next;
-                if done {
-                    break;
-                }
+                t
             }
-            t
         };
         let q_conv = q_cold * convective::hot_wall_factor(air_enthalpy_j_kg(t_eq), h0);
         state.surface_temperature_k = t_eq;
