@@ -390,23 +390,30 @@ impl OutputCache {
         self.outputs.is_none()
     }
 
-    /// Output `j` of the held outputs (which must be there).
+    /// Output `j` if it was read already in this state.
     #[inline]
-    fn value(&mut self, j: usize) -> f64 {
-        match self.values.get(j) {
-            Some(&v) if !v.is_nan() => v,
-            _ => self.compute(j),
-        }
+    fn cached(&self, j: usize) -> Option<f64> {
+        self.values.get(j).copied().filter(|v| !v.is_nan())
     }
 
-    /// The first read of output `j` in this state.
-    fn compute(&mut self, j: usize) -> f64 {
+    /// The first read of output `j` of the held outputs (which must be there); `sim` fills the
+    /// ground track the held outputs were computed without ([`Simulator::outputs_deferred`]).
+    fn compute(&mut self, j: usize, sim: Option<&Simulator>) -> f64 {
         let fields = output_fields();
         if self.values.len() != fields.len() {
             self.values.clear();
             self.values.resize(fields.len(), f64::NAN);
         }
-        let v = (fields[j].get)(self.outputs.as_ref().expect("outputs held"));
+        let o = self.outputs.as_mut().expect("outputs held");
+        let mut v = (fields[j].get)(o);
+        if v.is_nan() && o.downrange_m.is_nan() {
+            // A ground-track output of deferred outputs (or a NaN output: the ground track is
+            // then simply computed, and the value read again).
+            if let Some(sim) = sim {
+                sim.fill_ground_track(o);
+                v = (fields[j].get)(o);
+            }
+        }
         self.values[j] = v;
         v
     }
@@ -513,7 +520,7 @@ impl HyperSpin {
                     p
                 }
             };
-            self.outputs_cache.set(Some(sim.outputs()));
+            self.outputs_cache.set(Some(sim.outputs_deferred()));
         }
         Ok(())
     }
@@ -574,7 +581,13 @@ impl Model for HyperSpin {
                         self.ensure_outputs(ctx.start_time_s)?;
                         outputs_current = true;
                     }
-                    self.outputs_cache.value(j)
+                    match self.outputs_cache.cached(j) {
+                        Some(v) => v,
+                        None => {
+                            let sim = self.sim.as_ref().or(self.provisional.as_ref());
+                            self.outputs_cache.compute(j, sim)
+                        }
+                    }
                 }
                 Access::Derived(j) => {
                     if derived.is_none() {
@@ -684,7 +697,7 @@ impl Model for HyperSpin {
         .map_err(|e| e.to_string())?;
         self.provisional = None;
         sim.set_inputs(self.inputs);
-        let outputs = sim.outputs();
+        let outputs = sim.outputs_deferred();
         for what in outputs.heating.validity.newly_set(&Validity::default()) {
             ctx.warning(format!("heating model at the start: {what}"));
         }
@@ -754,7 +767,7 @@ impl Model for HyperSpin {
             .ok_or_else(|| StepError::Failed("no running simulation".into()))?;
         match sim.step_to(t_end_s) {
             Ok(SimStep::Completed) => {
-                let outputs = sim.outputs();
+                let outputs = sim.outputs_deferred();
                 if !sim.state().y.iter().all(|v| v.is_finite()) || !outputs.altitude_m.is_finite() {
                     return Err(StepError::Failed(format!(
                         "non-finite state at t = {t_end_s} s (divergence)"
@@ -893,7 +906,7 @@ impl Model for HyperSpin {
             self.provisional = Some(old);
         }
         self.tumbling_seen = s.run.as_ref().is_some_and(|r| r.tumbling);
-        let outputs = sim.as_ref().map(Simulator::outputs);
+        let outputs = sim.as_ref().map(Simulator::outputs_deferred);
         self.validity_seen = outputs
             .as_ref()
             .map(|o| o.heating.validity)

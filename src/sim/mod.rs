@@ -578,10 +578,19 @@ impl Simulator {
 
     /// Outputs at the current state.
     pub fn outputs(&self) -> Outputs {
+        let mut o = self.outputs_deferred();
+        self.fill_ground_track(&mut o);
+        o
+    }
+
+    /// [`Self::outputs`] without the ground track: `downrange_m` and `crossrange_m` are NaN until
+    /// [`Self::fill_ground_track`] (a geodesic foot-point problem, the costliest output, which
+    /// nothing else needs: the FMU computes it at the first read of either).
+    pub fn outputs_deferred(&self) -> Outputs {
         let y = StateVector::from(self.state.y);
         let mut o = outputs::compute(
             &self.body,
-            &self.reference,
+            None,
             self.state.time_s,
             &y,
             self.state.impact,
@@ -589,6 +598,11 @@ impl Simulator {
         );
         o.structure = outputs::structure_now(&self.params.structure, &self.shape, &o);
         o
+    }
+
+    /// Downrange and crossrange of `o` (outputs of this simulator) from its reference geodesic.
+    pub fn fill_ground_track(&self, o: &mut Outputs) {
+        outputs::ground_track(&self.reference, o);
     }
 }
 

@@ -178,11 +178,18 @@ pub fn aft_body_extrapolated(body: &RigidBody) -> bool {
     }
 }
 
+/// Downrange and crossrange of `o` from `reference` (the same values as [`compute`] with the
+/// reference: the ground track of `o`'s latitude and longitude).
+pub fn ground_track(reference: &GroundReference, o: &mut Outputs) {
+    (o.downrange_m, o.crossrange_m) = reference.along_and_across(o.latitude_rad, o.longitude_rad);
+}
+
 /// The outputs at time `t` and state `y`, with the latched event flags `impact` and `tumbling`,
-/// downrange and crossrange from `reference`. The aerodynamic model is evaluated once.
+/// downrange and crossrange from `reference` (NaN without one: [`ground_track`] fills them). The
+/// aerodynamic model is evaluated once.
 pub fn compute(
     body: &RigidBody,
-    reference: &GroundReference,
+    reference: Option<&GroundReference>,
     t: f64,
     y: &StateVector,
     impact: bool,
@@ -257,7 +264,10 @@ pub fn compute(
     let roll_rate_fb = omega_f.x - body.frame_rate(&omega_f).x;
     let omega_dot_b = c_bf * ev.omega_dot_f_rad_s2 - roll_rate_fb * Vector3::x().cross(&w_b);
     let sf_b = c_bf * ev.specific_force_f_m_s2;
-    let (downrange, crossrange) = reference.along_and_across(g.latitude_rad, g.longitude_rad);
+    let (downrange, crossrange) = match reference {
+        Some(r) => r.along_and_across(g.latitude_rad, g.longitude_rad),
+        None => (f64::NAN, f64::NAN),
+    };
     let r_i = y.fixed_rows::<3>(idx::POS).into_owned();
     let v_i = y.fixed_rows::<3>(idx::VEL).into_owned();
     Outputs {

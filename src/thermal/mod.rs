@@ -793,7 +793,7 @@ pub fn evaluate(cond: &ThermalCondition, opts: &ThermalOptions) -> ThermalState 
                     // balance(t) ≤ 0 and the slope < 0: the step is ≥ 0.
                     let step = balance(t) / (-k - 4.0 * es * t * t * t);
                     let next = t - step;
-                    if !(next < t) {
+                    if next.is_nan() || next >= t {
                         break; // at the root to rounding
                     }
                     t = next;
