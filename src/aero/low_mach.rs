@@ -313,7 +313,8 @@ impl LowMachModel {
         };
         let (mut vol, mut ap, mut ap1) = (0.0, 0.0, 0.0);
         let mut r_end = 0.0;
-        for st in m.stations_all() {
+        m.stations = m.stations_all();
+        for st in &m.stations {
             vol += std::f64::consts::PI * st.r * st.r * st.w;
             ap += 2.0 * st.r * st.w;
             ap1 += 2.0 * st.r * st.w * st.s;
@@ -325,7 +326,6 @@ impl LowMachModel {
         }
         m.volume_m3 = vol;
         m.planform_area_m2 = ap;
-        m.stations = m.stations_all();
         m.planform_moment_m3 = m
             .stations
             .iter()

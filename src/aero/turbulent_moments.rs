@@ -49,12 +49,11 @@ const FILL_POINTS: usize = 8;
 
 /// The local turbulent skin friction C_f at Re (floored at [`FLOOR_REYNOLDS`]).
 pub fn schultz_grunow_cf(re: f64) -> f64 {
-    // (log₁₀ Re)^−2.584 as exp(−2.584 ln log₁₀ Re): cheaper than `powf`, equal to a few ulp.
-    SCHULTZ_GRUNOW_COEFFICIENT
-        * (-SCHULTZ_GRUNOW_EXPONENT * re.max(FLOOR_REYNOLDS).log10().ln()).exp()
+    f_of_y(re.max(FLOOR_REYNOLDS).ln())
 }
 
-/// F(y) = C_f(e^y).
+/// F(y) = C_f(e^y) (floored at Y₀). (log₁₀ Re)^−2.584 as exp(−2.584 ln log₁₀ Re): cheaper than
+/// `powf`, equal to a few ulp.
 fn f_of_y(y: f64) -> f64 {
     let y = y.max(Y0);
     SCHULTZ_GRUNOW_COEFFICIENT

@@ -590,7 +590,6 @@ impl Simulator {
         let y = StateVector::from(self.state.y);
         let mut o = outputs::compute(
             &self.body,
-            None,
             self.state.time_s,
             &y,
             self.state.impact,

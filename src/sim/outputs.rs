@@ -178,23 +178,16 @@ pub fn aft_body_extrapolated(body: &RigidBody) -> bool {
     }
 }
 
-/// Downrange and crossrange of `o` from `reference` (the same values as [`compute`] with the
-/// reference: the ground track of `o`'s latitude and longitude).
+/// Downrange and crossrange of `o` from `reference`: the ground track of `o`'s latitude and
+/// longitude.
 pub fn ground_track(reference: &GroundReference, o: &mut Outputs) {
     (o.downrange_m, o.crossrange_m) = reference.along_and_across(o.latitude_rad, o.longitude_rad);
 }
 
 /// The outputs at time `t` and state `y`, with the latched event flags `impact` and `tumbling`,
-/// downrange and crossrange from `reference` (NaN without one: [`ground_track`] fills them). The
+/// without the ground track (downrange and crossrange NaN: [`ground_track`] fills them). The
 /// aerodynamic model is evaluated once.
-pub fn compute(
-    body: &RigidBody,
-    reference: Option<&GroundReference>,
-    t: f64,
-    y: &StateVector,
-    impact: bool,
-    tumbling: bool,
-) -> Outputs {
+pub fn compute(body: &RigidBody, t: f64, y: &StateVector, impact: bool, tumbling: bool) -> Outputs {
     let k = body.kinematics(t, y);
     let aero_input = body.aero_input(&k, y);
     let (loads, coefficients) = body.aero.loads_and_coefficients(&aero_input);
@@ -264,10 +257,6 @@ pub fn compute(
     let roll_rate_fb = omega_f.x - body.frame_rate(&omega_f).x;
     let omega_dot_b = c_bf * ev.omega_dot_f_rad_s2 - roll_rate_fb * Vector3::x().cross(&w_b);
     let sf_b = c_bf * ev.specific_force_f_m_s2;
-    let (downrange, crossrange) = match reference {
-        Some(r) => r.along_and_across(g.latitude_rad, g.longitude_rad),
-        None => (f64::NAN, f64::NAN),
-    };
     let r_i = y.fixed_rows::<3>(idx::POS).into_owned();
     let v_i = y.fixed_rows::<3>(idx::VEL).into_owned();
     Outputs {
@@ -321,8 +310,8 @@ pub fn compute(
         position_eci_m: r_i.into(),
         velocity_ecef_m_s: k.v_earth_ecef_m_s.into(),
         velocity_eci_m_s: v_i.into(),
-        downrange_m: downrange,
-        crossrange_m: crossrange,
+        downrange_m: f64::NAN,
+        crossrange_m: f64::NAN,
         quaternion_nb: [q_nb.w, q_nb.i, q_nb.j, q_nb.k],
         alpha_nonrolling_rad: alpha_nr,
         beta_nonrolling_rad: beta_nr,
