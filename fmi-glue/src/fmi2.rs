@@ -170,6 +170,68 @@ impl Drop for InCall {
     }
 }
 
+/// Keep this library loaded until the process ends, once a model with
+/// [`Model::KEEP_LOADED`] has an instance (called by both FMI versions' instantiate). The
+/// importer's unload (dlclose, FreeLibrary) then only drops its reference, so process-wide
+/// caches survive a load / unload cycle per run as fmpy's `simulate_fmu` and many study scripts
+/// do it. Without this, whether such a cache survived depended on the host: glibc keeps a
+/// library loaded while a thread of the process has a live Rust thread-local destructor from
+/// it, so the library stayed loaded where it had used a scoped thread pool (several cores) and
+/// was unloaded where it had not (one core, e.g. a pinned study worker). Best effort: a
+/// platform that cannot pin leaves the library to the importer.
+pub(crate) fn keep_loaded<M: Model>() {
+    static PINNED: Once = Once::new();
+    if M::KEEP_LOADED {
+        PINNED.call_once(pin_this_library);
+    }
+}
+
+#[cfg(unix)]
+fn pin_this_library() {
+    let here = pin_this_library as fn() as *const std::ffi::c_void;
+    // SAFETY: dladdr only reads the loader's tables for an address of this library; dli_fname
+    // is a NUL-terminated path owned by the loader. dlopen with RTLD_NOLOAD never loads
+    // anything: it takes one more reference to the already loaded library and marks it
+    // RTLD_NODELETE; that reference is never closed on purpose.
+    unsafe {
+        let mut info: libc::Dl_info = std::mem::zeroed();
+        if libc::dladdr(here, &mut info) != 0 && !info.dli_fname.is_null() {
+            libc::dlopen(
+                info.dli_fname,
+                libc::RTLD_NOW | libc::RTLD_NOLOAD | libc::RTLD_NODELETE,
+            );
+        }
+    }
+}
+
+#[cfg(windows)]
+fn pin_this_library() {
+    const GET_MODULE_HANDLE_EX_FLAG_PIN: u32 = 0x1;
+    const GET_MODULE_HANDLE_EX_FLAG_FROM_ADDRESS: u32 = 0x4;
+    #[link(name = "kernel32")]
+    extern "system" {
+        fn GetModuleHandleExW(
+            flags: u32,
+            name: *const u16,
+            module: *mut *mut std::ffi::c_void,
+        ) -> i32;
+    }
+    let here = pin_this_library as fn() as *const u16;
+    let mut module = std::ptr::null_mut();
+    // SAFETY: with FROM_ADDRESS the name argument is an address inside this DLL; PIN keeps the
+    // module loaded until the process ends. The handle needs no release.
+    unsafe {
+        GetModuleHandleExW(
+            GET_MODULE_HANDLE_EX_FLAG_PIN | GET_MODULE_HANDLE_EX_FLAG_FROM_ADDRESS,
+            here,
+            &mut module,
+        );
+    }
+}
+
+#[cfg(not(any(unix, windows)))]
+fn pin_this_library() {}
+
 /// Resolve the component pointer, run `body` under `catch_unwind`, flush the log.
 unsafe fn with<M: Model, F>(c: fmi2Component, func: &str, body: F) -> fmi2Status
 where
@@ -313,6 +375,7 @@ pub unsafe fn instantiate<M: Model>(
                     strings: Vec::new(),
                 });
                 comp.flush();
+                keep_loaded::<M>();
                 Box::into_raw(comp) as fmi2Component
             }
             Err(msg) => fail(&msg),

@@ -345,6 +345,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
                     strings: Vec::new(),
                 });
                 comp.flush(FUNC);
+                crate::fmi2::keep_loaded::<M>();
                 Box::into_raw(comp) as fmi3Instance
             }
             Err(msg) => fail(&msg),

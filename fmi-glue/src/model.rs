@@ -82,6 +82,11 @@ pub trait Model: Sized + Send + 'static {
     /// The interface (built once, immutable).
     fn info() -> &'static ModelInfo;
 
+    /// Keep the library loaded until the process ends once it has an instance (see
+    /// `fmi2::keep_loaded`): for a model with process-wide caches that must survive the
+    /// importer unloading and reloading the FMU between runs. Off by default.
+    const KEEP_LOADED: bool = false;
+
     /// A model with its default parameters (fmi2Instantiate).
     fn new() -> Self;
 

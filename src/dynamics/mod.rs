@@ -69,7 +69,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::aero::dispersion::AeroDispersion;
 use crate::aero::{AeroChoice, AeroInput, AeroLoads, AeroModel};
-use crate::environment::{Atmosphere, AtmosphereModel, AtmosphereSample, EarthModel, Geodetic};
+use crate::environment::{
+    Atmosphere, AtmosphereModel, AtmosphereSample, EarthModel, GeodeticPoint,
+};
 use crate::integrator::OdeSystem;
 use crate::math::rotation::{c_ei, rot_x};
 use crate::thermal::{self, ThermalCondition, ThermalOptions, ThermalState};
@@ -229,7 +231,8 @@ pub struct Kinematics {
     pub r_ecef_m: Vector3<f64>,
     /// Rotation matrix I → E at this time.
     pub c_ei: Matrix3<f64>,
-    pub geodetic: Geodetic,
+    /// Position on the Earth model (altitude; angles and NED axes on demand).
+    pub geodetic: GeodeticPoint,
     pub air: AtmosphereSample,
     /// Air-relative velocity in F, m/s.
     pub v_air_f_m_s: Vector3<f64>,
@@ -255,7 +258,7 @@ impl RigidBody {
         let we = self.earth.rotation_rate_rad_s;
         let c_ei = c_ei(we, t);
         let r_e = c_ei * r_i;
-        let geodetic = self.earth.geodetic_from_ecef(&r_e);
+        let geodetic = self.earth.locate(&r_e);
         let air = self.atmosphere.sample(geodetic.altitude_m);
         let omega_e = Vector3::new(0.0, 0.0, we);
         // Earth-relative velocity, in inertial axes then ECEF axes.
@@ -265,9 +268,7 @@ impl RigidBody {
         let v_air_i = if w == [0.0; 3] {
             v_rel_i
         } else {
-            let c_en = self
-                .earth
-                .ned_to_ecef(geodetic.latitude_rad, geodetic.longitude_rad);
+            let c_en = geodetic.ned_to_ecef();
             v_rel_i - c_ei.transpose() * (c_en * Vector3::new(w[0], w[1], w[2]))
         };
         let v_air_f = q_if.inverse_transform_vector(&v_air_i);
@@ -474,8 +475,7 @@ impl RigidBody {
             Matrix3::identity()
         } else {
             control::control_to_f(c.frame, &k.c_fb, y[idx::SPIN], &c_if, &k.c_ei, || {
-                self.earth
-                    .ned_to_ecef(k.geodetic.latitude_rad, k.geodetic.longitude_rad)
+                k.geodetic.ned_to_ecef()
             })
         };
         let control_f = to_f * f_ctl;

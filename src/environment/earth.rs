@@ -52,6 +52,61 @@ pub struct Geodetic {
     pub altitude_m: f64,
 }
 
+/// A position located on the Earth model by [`EarthModel::locate`]: the altitude, with the
+/// latitude and longitude kept as the directions that define them. The angles (two `atan2`) are
+/// computed only when asked for, and the local NED axes need no trigonometric function at all;
+/// the right-hand side uses only the altitude (and the axes with wind or NED control).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GeodeticPoint {
+    /// Altitude above the reference surface, m (negative below it); as
+    /// [`EarthModel::geodetic_from_ecef`].
+    pub altitude_m: f64,
+    /// (sin φ, cos φ) times a positive factor; φ is geodetic for [`EarthShape::Wgs84`],
+    /// geocentric for [`EarthShape::Sphere`].
+    latitude_direction: (f64, f64),
+    /// The ECEF (y, x) of the point, m: the longitude is atan2(y, x).
+    longitude_direction: (f64, f64),
+}
+
+impl GeodeticPoint {
+    /// Latitude, rad, in [-π/2, π/2].
+    pub fn latitude_rad(&self) -> f64 {
+        self.latitude_direction.0.atan2(self.latitude_direction.1)
+    }
+
+    /// Longitude, rad, east positive, in [-π, π].
+    pub fn longitude_rad(&self) -> f64 {
+        self.longitude_direction.0.atan2(self.longitude_direction.1)
+    }
+
+    /// The angles: equal to [`EarthModel::geodetic_from_ecef`] of the same position.
+    pub fn angles(&self) -> Geodetic {
+        Geodetic {
+            latitude_rad: self.latitude_rad(),
+            longitude_rad: self.longitude_rad(),
+            altitude_m: self.altitude_m,
+        }
+    }
+
+    /// The matrix of [`EarthModel::ned_to_ecef`] at this point (columns North, East, Down in
+    /// ECEF), from the normalised directions. Where a direction is (0, 0) (the longitude on the
+    /// polar axis, the latitude at the centre of the sphere), its angle is that of `atan2`.
+    pub fn ned_to_ecef(&self) -> Matrix3<f64> {
+        let (sin_lat, cos_lat) = unit(self.latitude_direction);
+        let (sin_lon, cos_lon) = unit(self.longitude_direction);
+        crate::math::rotation::c_en_from_trig(sin_lat, cos_lat, sin_lon, cos_lon)
+    }
+}
+
+/// The sine and cosine of atan2(s, c): (s, c) / |(s, c)|, or of atan2's angle for (0, 0).
+fn unit((s, c): (f64, f64)) -> (f64, f64) {
+    let n = s.hypot(c);
+    if n == 0.0 {
+        return s.atan2(c).sin_cos();
+    }
+    (s / n, c / n)
+}
+
 /// Shape, gravitation and rotation of the Earth.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EarthModel {
@@ -224,25 +279,33 @@ impl EarthModel {
     ///
     /// [`EarthShape::Sphere`]: geocentric latitude and altitude |r| - R.
     pub fn geodetic_from_ecef(&self, r_ecef_m: &Vector3<f64>) -> Geodetic {
+        self.locate(r_ecef_m).angles()
+    }
+
+    /// The position `r_ecef_m` (m, ECEF) on the Earth model, as [`Self::geodetic_from_ecef`]
+    /// finds it (same method and accuracy), with the angles left to [`GeodeticPoint`]. The
+    /// ellipsoid height is evaluated from the normalised latitude direction (h is stationary
+    /// in the latitude at the foot of the normal, so this is as accurate as from the angle).
+    pub fn locate(&self, r_ecef_m: &Vector3<f64>) -> GeodeticPoint {
         let (x, y, z) = (r_ecef_m.x, r_ecef_m.y, r_ecef_m.z);
         let a = self.equatorial_radius_m;
         let rho = x.hypot(y);
         let distance = rho.hypot(z);
-        let longitude_rad = y.atan2(x);
+        let longitude_direction = (y, x);
         let e2 = self.eccentricity_squared();
         if e2 == 0.0 || distance > FAR_FIELD_RADII * a {
-            return Geodetic {
-                latitude_rad: z.atan2(rho),
-                longitude_rad,
+            return GeodeticPoint {
                 altitude_m: distance - a,
+                latitude_direction: (z, rho),
+                longitude_direction,
             };
         }
-        let (sin_lat, cos_lat) = ellipsoid_latitude(rho, z, a, e2);
-        let latitude_rad = sin_lat.atan2(cos_lat);
-        Geodetic {
-            latitude_rad,
-            longitude_rad,
-            altitude_m: ellipsoid_height(x, y, z, a, self.flattening, latitude_rad),
+        let latitude_direction = ellipsoid_latitude(rho, z, a, e2);
+        let (s, c) = unit(latitude_direction);
+        GeodeticPoint {
+            altitude_m: ellipsoid_height(x, y, z, a, self.flattening, s, c),
+            latitude_direction,
+            longitude_direction,
         }
     }
 
@@ -316,15 +379,14 @@ fn ellipsoid_latitude(rho: f64, z: f64, a: f64, e2: f64) -> (f64, f64) {
 }
 
 /// Height (m) of the point (x, y, z) (m, ECEF) above the ellipsoid (equatorial radius `a` m,
-/// flattening `f`) along the normal at geodetic latitude `latitude_rad`.
+/// flattening `f`) along the normal at the geodetic latitude whose sine and cosine are `s`, `c`.
 ///
-/// With c = cos φ, s = sin φ as rounded and n = |(c, s)|, the height along the normal of the
+/// With c and s as rounded and n = |(c, s)|, the height along the normal of the
 /// angle atan2(s, c) is h = [ρ c + z s - a sqrt(c² + (1 - f)² s²)] / n. The bracket is a
 /// difference of two numbers close to |r|, so it is evaluated in double-double arithmetic; an
 /// error δ in the latitude changes h only by about |r| δ² / 2 (h is stationary at the foot of
 /// the normal), so the result is accurate to its own rounding.
-fn ellipsoid_height(x: f64, y: f64, z: f64, a: f64, f: f64, latitude_rad: f64) -> f64 {
-    let (s, c) = latitude_rad.sin_cos();
+fn ellipsoid_height(x: f64, y: f64, z: f64, a: f64, f: f64, s: f64, c: f64) -> f64 {
     let rho = DoubleDouble::product(x, x)
         .add(DoubleDouble::product(y, y))
         .sqrt();
@@ -766,6 +828,38 @@ mod tests {
         let lhs = earth.gravitation(&(rot * r));
         let rhs = rot * earth.gravitation(&r);
         assert!((lhs - rhs).norm() < 1e-14 * rhs.norm());
+    }
+
+    #[test]
+    fn located_point_gives_the_ned_axes_of_its_angles() {
+        // GeodeticPoint's NED axes come from the normalised directions, without sin/cos: the
+        // reference is c_en of the angles, to rounding (1e-15 per element), on the ellipsoid
+        // and the sphere, on the poles (longitude direction (0, 0)) and at the centre.
+        for earth in [EarthModel::wgs84_j2(), EarthModel::spherical_rotating()] {
+            let mut points = vec![
+                Vector3::new(0.0, 0.0, 6.4e6),
+                Vector3::new(0.0, 0.0, -6.4e6),
+                Vector3::zeros(),
+            ];
+            for &lat in &LATITUDES_DEG {
+                for &lon in &LONGITUDES_DEG {
+                    for &alt in &ALTITUDES_M {
+                        points.push(earth.ecef_from_geodetic(&Geodetic {
+                            latitude_rad: lat.to_radians(),
+                            longitude_rad: lon.to_radians(),
+                            altitude_m: alt,
+                        }));
+                    }
+                }
+            }
+            for r in points {
+                let p = earth.locate(&r);
+                let g = p.angles();
+                let reference = earth.ned_to_ecef(g.latitude_rad, g.longitude_rad);
+                let m = p.ned_to_ecef();
+                assert!((m - reference).amax() < 1e-15, "{r:?}: {m} vs {reference}");
+            }
+        }
     }
 
     #[test]

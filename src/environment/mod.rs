@@ -35,5 +35,5 @@ pub use atmosphere::{
     Atmosphere, AtmosphereKind, AtmosphereModel, AtmosphereSample, ConstantSeaLevel, Exponential,
     Us1976,
 };
-pub use earth::{EarthKind, EarthModel, EarthShape, Geodetic};
+pub use earth::{EarthKind, EarthModel, EarthShape, Geodetic, GeodeticPoint};
 pub use ground_track::GroundReference;

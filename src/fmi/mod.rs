@@ -529,6 +529,10 @@ impl HyperSpin {
 impl Model for HyperSpin {
     type State = HyperSpinState;
 
+    /// The aerodynamic and cone tables are shared through a process-wide cache
+    /// ([`crate::aero::shared_tables`]) that must outlive an importer's unload between runs.
+    const KEEP_LOADED: bool = true;
+
     fn info() -> &'static ModelInfo {
         model_info()
     }

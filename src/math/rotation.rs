@@ -26,6 +26,11 @@ pub fn c_ei(omega: f64, t: f64) -> Matrix3<f64> {
 pub fn c_en(latitude_rad: f64, longitude_rad: f64) -> Matrix3<f64> {
     let (sin_lat, cos_lat) = latitude_rad.sin_cos();
     let (sin_lon, cos_lon) = longitude_rad.sin_cos();
+    c_en_from_trig(sin_lat, cos_lat, sin_lon, cos_lon)
+}
+
+/// [`c_en`] from the sines and cosines of the latitude and longitude.
+pub fn c_en_from_trig(sin_lat: f64, cos_lat: f64, sin_lon: f64, cos_lon: f64) -> Matrix3<f64> {
     Matrix3::new(
         -sin_lat * cos_lon,
         -sin_lon,

@@ -198,8 +198,8 @@ pub fn compute(body: &RigidBody, t: f64, y: &StateVector, impact: bool, tumbling
     let aero_diagnostics = body.aero.diagnostics(&aero_input);
     let aero_table = body.aero.table_query(&aero_input);
     let ev = body.evaluate(y, &k, &loads);
-    let g = k.geodetic;
-    let c_en = body.earth.ned_to_ecef(g.latitude_rad, g.longitude_rad);
+    let g = k.geodetic.angles();
+    let c_en = k.geodetic.ned_to_ecef();
     let v_ned = c_en.transpose() * k.v_earth_ecef_m_s;
     let horiz = v_ned.x.hypot(v_ned.y);
     // Body → NED: N←E · E←I · I←F · F←B.

@@ -364,8 +364,9 @@ def _free_port() -> int:
 @contextlib.contextmanager
 def local_dask_cluster(workers: int = 2, directory=None, timeout_s: float = 120.0):
     """A real Dask cluster on 127.0.0.1 for tests and benchmarks: the ``dask scheduler`` command
-    and ``workers`` ``dask worker`` processes (one thread each, no nanny, each pinned to a core
-    of its own when there are enough) of this venv, as a user would start them on a cluster;
+    and ``workers`` ``dask worker`` processes (one thread each, no nanny, no statistical
+    profiler, each pinned to a core of its own when there are enough) of this venv, as a user
+    would start them on a cluster;
     yields the scheduler address and shuts them down on exit."""
     import subprocess
 
@@ -376,7 +377,12 @@ def local_dask_cluster(workers: int = 2, directory=None, timeout_s: float = 120.
         directory = Path(directory) if directory is not None else Path(tmp)
         port = _free_port()
         address = f"tcp://127.0.0.1:{port}"
-        quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL, "cwd": directory}
+        # Dask's statistical profiler samples every worker thread's stack every 10 ms, which
+        # costs CPU-bound tasks like these samples several per cent; off here, as a user
+        # would set it (distributed.worker.profile.enabled) on a cluster of simulations.
+        env = dict(os.environ, DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED="False")
+        quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL, "cwd": directory,
+                 "env": env}
         procs = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", str(port),
                                    "--no-dashboard"], **quiet)]
         try:

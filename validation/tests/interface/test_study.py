@@ -148,6 +148,44 @@ def test_parquet_results_carry_their_provenance(fmu_path, tmp_path):
     assert [r["max_alpha_total"] for r in rows] == [r["metrics"]["max_alpha_total"] for r in res]
 
 
+# In a fresh interpreter pinned to one core (as a pinned pool or Dask worker runs): load the
+# FMU, instantiate it, free it (fmpy's freeInstance also unloads the library), then report
+# whether the library is still mapped. The process-wide table cache lives in the library.
+_STAYS_LOADED = r"""
+import os, sys
+os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
+import fmpy
+unzipdir = str(fmpy.extract(sys.argv[1], unzipdir=sys.argv[2]))
+md = fmpy.read_model_description(unzipdir, validate=False)
+if md.fmiVersion.startswith("3"):
+    from fmpy.fmi3 import FMU3Slave as Slave
+else:
+    from fmpy.fmi2 import FMU2Slave as Slave
+binary = md.coSimulation.modelIdentifier + ".so"
+slave = Slave(guid=md.guid, unzipDirectory=unzipdir,
+              modelIdentifier=md.coSimulation.modelIdentifier, instanceName="pin")
+slave.instantiate()
+slave.freeInstance()
+with open("/proc/self/maps") as maps:
+    print(sum(1 for line in maps if unzipdir in line and line.rstrip().endswith(binary)))
+"""
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc/self/maps")
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
+def test_the_library_stays_loaded_after_the_importer_unloads_it(fmu_path, tmp_path, version):
+    """fmi_glue's keep_loaded (Model::KEEP_LOADED): after an importer's dlclose the library,
+    and with it the process-wide aerodynamic table cache, stays in the process. Before it, a
+    process on one core (no scoped thread ever registered a thread-local destructor) unloaded
+    the library at every freeInstance, and every Dask sample rebuilt its cone table."""
+    fmu = fmu_path if version == "fmi2" else fmu_path.with_name(fmu_path.stem + "-fmi3.fmu")
+    if not fmu.exists():
+        pytest.skip(f"{fmu} not built")
+    out = subprocess.run([sys.executable, "-c", _STAYS_LOADED, str(fmu), str(tmp_path / "x")],
+                         capture_output=True, text=True, timeout=120, check=True)
+    assert int(out.stdout.strip().splitlines()[-1]) > 0, out.stdout + out.stderr
+
+
 @pytest.fixture()
 def dask_cluster(tmp_path):
     """A real Dask cluster on 127.0.0.1 (`dask scheduler` and two `dask worker` processes of this
