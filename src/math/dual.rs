@@ -63,9 +63,13 @@ impl<const N: usize> Dual<N> {
         self.chain(self.v.ln(), 1.0 / self.v)
     }
 
-    /// xᵖ (slope 0 at x = 0).
+    /// xᵖ (slope 0 at x = 0). At x = 1 (the embedded-layer factors f*, g* clamped at 1 over
+    /// most of an afterbody) 1ᵖ = 1 and the slope p without a `pow` call: the same bits.
     #[inline]
     pub fn powf(self, p: f64) -> Self {
+        if self.v == 1.0 {
+            return self.chain(1.0, p);
+        }
         let y = self.v.powf(p);
         let k = if self.v != 0.0 { p * y / self.v } else { 0.0 };
         self.chain(y, k)
@@ -206,6 +210,20 @@ mod tests {
         let y = f(Dual::variable(x0, 1));
         assert!((y.d[1] - fd).abs() < 1e-8, "{} vs {fd}", y.d[1]);
         assert_eq!(y.d[0], 0.0);
+    }
+
+    #[test]
+    fn powf_at_one_is_the_general_formula() {
+        // The x = 1 shortcut against f64::powf and the slope p x^(p-1) = p, and a central
+        // difference (h = 1e-6: truncation ≈ 1e-12, rounding ≈ 1e-10).
+        for p in [0.35, -0.5, 2.0, 1.0 / 7.0, -3.25] {
+            let y = Dual::<1>::variable(1.0, 0).powf(p);
+            assert_eq!(y.v, 1f64.powf(p));
+            assert_eq!(y.d[0], p); // p · 1^p / 1, exactly
+            let h: f64 = 1e-6;
+            let fd = ((1.0 + h).powf(p) - (1.0 - h).powf(p)) / (2.0 * h);
+            assert!((y.d[0] - fd).abs() < 1e-8, "p = {p}: {} vs {fd}", y.d[0]);
+        }
     }
 
     #[test]
