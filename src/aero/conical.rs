@@ -57,9 +57,12 @@ fn post_shock(m: f64, beta: f64, g: f64) -> (f64, f64, f64, f64) {
     )
 }
 
-fn rhs(theta: f64, vr: f64, vt: f64, g: f64) -> (f64, f64) {
+/// The right-hand side at polar angle θ, given as `tan_theta` = tan θ (each step's stages need
+/// only two new tangents: both midpoint stages share one, and the end of a step is the start of
+/// the next).
+fn rhs(tan_theta: f64, vr: f64, vt: f64, g: f64) -> (f64, f64) {
     let a = 0.5 * (g - 1.0) * (1.0 - vr * vr - vt * vt);
-    let dvt = (vt * vt * vr - a * (2.0 * vr + vt / theta.tan())) / (a - vt * vt);
+    let dvt = (vt * vt * vr - a * (2.0 * vr + vt / tan_theta)) / (a - vt * vt);
     (vt, dvt)
 }
 
@@ -68,15 +71,18 @@ fn rhs(theta: f64, vr: f64, vt: f64, g: f64) -> (f64, f64) {
 fn march(beta: f64, vr0: f64, vt0: f64, g: f64) -> Option<(f64, f64)> {
     const N: usize = 600;
     let (mut th, mut vr, mut vt) = (beta, vr0, vt0);
+    let mut tan_th = th.tan();
     for i in 0..N {
         // Steps graded quadratically from the shock, where the equation is stiff for weak shocks
         // (A − V_θ² → 0 as β → the Mach angle).
         let (t0, t1) = (i as f64 / N as f64, (i + 1) as f64 / N as f64);
         let h = -beta * (t1 * t1 - t0 * t0);
-        let (k1r, k1t) = rhs(th, vr, vt, g);
-        let (k2r, k2t) = rhs(th + 0.5 * h, vr + 0.5 * h * k1r, vt + 0.5 * h * k1t, g);
-        let (k3r, k3t) = rhs(th + 0.5 * h, vr + 0.5 * h * k2r, vt + 0.5 * h * k2t, g);
-        let (k4r, k4t) = rhs(th + h, vr + h * k3r, vt + h * k3t, g);
+        let tan_mid = (th + 0.5 * h).tan();
+        let tan_end = (th + h).tan();
+        let (k1r, k1t) = rhs(tan_th, vr, vt, g);
+        let (k2r, k2t) = rhs(tan_mid, vr + 0.5 * h * k1r, vt + 0.5 * h * k1t, g);
+        let (k3r, k3t) = rhs(tan_mid, vr + 0.5 * h * k2r, vt + 0.5 * h * k2t, g);
+        let (k4r, k4t) = rhs(tan_end, vr + h * k3r, vt + h * k3t, g);
         let vr1 = vr + h / 6.0 * (k1r + 2.0 * k2r + 2.0 * k3r + k4r);
         let vt1 = vt + h / 6.0 * (k1t + 2.0 * k2t + 2.0 * k3t + k4t);
         if !(vr1.is_finite() && vt1.is_finite()) {
@@ -88,6 +94,7 @@ fn march(beta: f64, vr0: f64, vt0: f64, g: f64) -> Option<(f64, f64)> {
             return Some((th + f * h, vr + f * (vr1 - vr)));
         }
         th += h;
+        tan_th = tan_end;
         vr = vr1;
         vt = vt1;
     }
@@ -105,6 +112,12 @@ fn cone_for_shock(m: f64, beta: f64, g: f64) -> Option<(f64, f64, f64, f64)> {
 /// at free-stream Mach `mach` > 1 and ratio of specific heats `gamma`. None when the shock is
 /// detached (no attached weak solution) or the input is not physical.
 pub fn taylor_maccoll(mach: f64, cone_half_angle_rad: f64, gamma: f64) -> Option<ConeFlow> {
+    solve(mach, cone_half_angle_rad, gamma, true)
+}
+
+/// [`taylor_maccoll`]; `skip_thin` skips the march at the scan points below the cone angle
+/// (false: march at every scan point, the reference the skip must reproduce bit for bit).
+fn solve(mach: f64, cone_half_angle_rad: f64, gamma: f64, skip_thin: bool) -> Option<ConeFlow> {
     let (m, tc, g) = (mach, cone_half_angle_rad, gamma);
     if !(m.is_finite() && m > 1.0 && tc > 0.0 && tc < 0.5 * std::f64::consts::PI && g > 1.0) {
         return None;
@@ -123,9 +136,23 @@ pub fn taylor_maccoll(mach: f64, cone_half_angle_rad: f64, gamma: f64) -> Option
         // A cone thinner than the weakest resolved shock gives.
         return None;
     }
+    let scan = |k: usize| mu + d0 * (d1 / d0).powf(k as f64 / SCAN as f64);
+    // A shock at β ≤ θ_c reaches a cone thinner than θ_c (the surface lies inside the shock):
+    // those scan points need no march, only the last of them, which becomes the lower end.
+    // This finds the same bracket as scanning them all; a march that fails there falls back
+    // to the full scan.
+    let mut first = 1;
+    let thin = (1..=SCAN).take_while(|&k| skip_thin && scan(k) < tc).last();
+    if let Some(k) = thin {
+        if let Some(fb) = f(scan(k)) {
+            if fb < 0.0 {
+                (lo, flo, first) = (scan(k), fb, k + 1);
+            }
+        }
+    }
     let mut bracket = None;
-    for k in 1..=SCAN {
-        let b = mu + d0 * (d1 / d0).powf(k as f64 / SCAN as f64);
+    for k in first..=SCAN {
+        let b = scan(k);
         let Some(fb) = f(b) else { continue };
         if fb >= 0.0 {
             bracket = Some((lo, b, flo, fb));
@@ -172,5 +199,23 @@ mod tests {
         // Detached: a 40° cone at Mach 1.2.
         assert!(taylor_maccoll(1.2, 40f64.to_radians(), 1.4).is_none());
         assert!(taylor_maccoll(0.9, 10f64.to_radians(), 1.4).is_none());
+    }
+
+    #[test]
+    fn skipping_the_thin_shocks_finds_the_full_scans_solution() {
+        // The scan points below θ_c are skipped because their cones are thinner than θ_c; the
+        // full scan (a march at every point) must give the same bits, attached or not.
+        for tc_deg in [3.0, 8.0, 12.5, 20.0, 35.0] {
+            let mut m = 1.1f64;
+            while m < 40.0 {
+                let tc = f64::to_radians(tc_deg);
+                assert_eq!(
+                    solve(m, tc, 1.4, true),
+                    solve(m, tc, 1.4, false),
+                    "M {m}, {tc_deg}°"
+                );
+                m *= 1.6;
+            }
+        }
     }
 }
