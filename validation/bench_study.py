@@ -117,7 +117,8 @@ def main(argv=None) -> int:
             else:
                 r = cold_run(child)
             times[label].append(r["wall_s"])
-            finals[label] = r["metrics"]
+            # Compared as JSON text, so that NaN metrics (a failed sample) compare equal.
+            finals[label] = json.dumps(r["metrics"], sort_keys=True)
     labels = list(times)
     same = all(finals[label] == finals[labels[0]] for label in labels)
     print(f"study throughput: {what}, median of {args.repeat} cold runs")
