@@ -144,9 +144,10 @@ fn solve(mach: f64, cone_half_angle_rad: f64, gamma: f64, skip_thin: bool) -> Op
     let mut first = 1;
     let thin = (1..=SCAN).take_while(|&k| skip_thin && scan(k) < tc).last();
     if let Some(k) = thin {
-        if let Some(fb) = f(scan(k)) {
+        let b = scan(k);
+        if let Some(fb) = f(b) {
             if fb < 0.0 {
-                (lo, flo, first) = (scan(k), fb, k + 1);
+                (lo, flo, first) = (b, fb, k + 1);
             }
         }
     }
