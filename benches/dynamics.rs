@@ -90,6 +90,13 @@ fn aero(c: &mut Criterion) {
         b.iter(|| hyperspin::aero::shared_tables::shared(black_box(key.clone())))
     });
     drop(held);
+    // The table for a new cg made from the geometry's surface integrals (issue 13, item 4: the
+    // surface is integrated once per geometry, not once per cg).
+    let moments = hyperspin::aero::surface::MomentTable::build(key.moments());
+    group.sample_size(50);
+    group.bench_function("table_for_another_cg", |b| {
+        b.iter(|| PressureTable::from_moments(black_box(key.clone()), &moments))
+    });
     group.finish();
     let mut group = c.benchmark_group("setup");
     group.sample_size(10);
@@ -105,6 +112,17 @@ fn aero(c: &mut Criterion) {
     group.sample_size(50);
     group.bench_function("simulator_new_default_shared", |b| {
         b.iter(|| Simulator::new(Parameters::default(), 0.0).unwrap())
+    });
+    // A new cg at every simulator (a dispersion study's sample): the geometry's moment table is
+    // shared, the pressure table for the cg is new.
+    let mut cg = 0.6;
+    group.bench_function("simulator_new_default_other_cg", |b| {
+        b.iter(|| {
+            cg += 1e-7;
+            let mut p = Parameters::default();
+            p.vehicle.cg_to_length = cg;
+            Simulator::new(p, 0.0).unwrap()
+        })
     });
     drop(held);
     group.finish();

@@ -80,3 +80,91 @@ fn table_matches_direct_integration_along_the_default_flight() {
         );
     }
 }
+
+#[test]
+fn a_table_for_another_cg_moves_the_same_surface_integrals() {
+    // Reference: the moment transfer of statics (a force C_N moved by Δs_cg adds (Δs_cg/d) C_N
+    // to the moment; the forces do not depend on the cg), thesis App. B.2c (the α̇ lag of the
+    // nose wake is proportional to the cg distance x_cg), and issue #3 "Internal consistency"
+    // (C_Nq, C_mq against central differences in q̂ at the same cg: step 1e-5, 2e-4 relative,
+    // floor 1e-3). The default vehicle ablates, so the table has three nose radii, each with its
+    // own tip and hence its own cg distance; cg at 0.7 L and 0.55 L.
+    use hyperspin::aero::newtonian::{static_loads, FlowCondition};
+    use hyperspin::aero::shared_tables::shared_moments;
+    use std::sync::Arc;
+    let p1 = Parameters::default();
+    let mut p2 = p1.clone();
+    p2.vehicle.cg_to_length = 0.55;
+    let (s1, s2) = (
+        Simulator::new(p1, 0.0).unwrap(),
+        Simulator::new(p2, 0.0).unwrap(),
+    );
+    let (t1, t2) = (s1.pressure_table().unwrap(), s2.pressure_table().unwrap());
+    assert_ne!(t1.key, t2.key);
+    let m1 = shared_moments(t1.key.moments());
+    assert!(
+        Arc::ptr_eq(&m1, &shared_moments(t2.key.moments())),
+        "both cgs use one moment table"
+    );
+    let (g1, g2) = (&t1.key.geometry, &t2.key.geometry);
+    let d = g2.diameter_m();
+    let r0 = g2.nose_radius_m();
+    let radii = [r0, 0.5 * (r0 + g2.max_nose_radius_m), g2.max_nose_radius_m];
+    let opts = t2.key.options;
+    let h = 1e-5;
+    // Table nodes (the table is exact there): α 2°, 9°, 40°, 120°; Mach 8, 30.
+    for &r in &radii {
+        let (body, cg2) = g2.body_at(r);
+        let (_, cg1) = g1.body_at(r);
+        for mach in [8.0, 30.0] {
+            let flow = FlowCondition::air(mach);
+            for a_deg in [2.0f64, 9.0, 40.0, 120.0] {
+                let a = a_deg.to_radians();
+                let (c1, c2) = (t1.eval(a, mach, r), t2.eval(a, mach, r));
+                let pq = static_loads(&body, cg2, &flow, a, h, &opts);
+                let mq = static_loads(&body, cg2, &flow, a, -h, &opts);
+                let sg = (cg2 - cg1) / d;
+                let (ratio, scale) = (cg2 / cg1, |x: f64| x.abs().max(1e-3));
+                let checks = [
+                    ("C_A", c2.ca, c1.ca, 1e-14),
+                    ("C_N", c2.cn, c1.cn, 1e-14),
+                    ("C_m", c2.cm, c1.cm + sg * c1.cn, 1e-12),
+                    ("C_mα", c2.cm_alpha, c1.cm_alpha + sg * c1.cn_alpha, 1e-12),
+                    ("C_Nα̇", c2.cn_alphadot, ratio * c1.cn_alphadot, 1e-12),
+                    (
+                        "C_mα̇",
+                        c2.cm_alphadot,
+                        ratio * (c1.cm_alphadot + sg * c1.cn_alphadot),
+                        1e-12,
+                    ),
+                    ("C_Nq", c2.cn_q, (pq.cn - mq.cn) / (2.0 * h), 2e-4),
+                    ("C_mq", c2.cm_q, (pq.cm - mq.cm) / (2.0 * h), 2e-4),
+                ];
+                for (name, got, want, tol) in checks {
+                    let err = (got - want).abs() / scale(want);
+                    assert!(
+                        err < tol,
+                        "r_n {r} M{mach} α {a_deg}°: {name} {got} vs {want} ({err:.1e} > {tol:.0e})"
+                    );
+                }
+            }
+        }
+    }
+    // Between the nodes the splines are linear in the node values, so the interpolated C_m of
+    // the other cg is the transfer of the interpolated C_m and C_N (same parity).
+    for k in 0..40 {
+        let a = (0.37 + 4.41 * k as f64).to_radians();
+        let (mach, r) = (
+            9.0 + 0.53 * k as f64,
+            r0 + (radii[2] - r0) * (k as f64 / 39.0),
+        );
+        let (c1, c2) = (t1.eval(a, mach, r), t2.eval(a, mach, r));
+        let sg = (g2.cg_at(r) - g1.cg_at(r)) / d;
+        let want = c1.cm + sg * c1.cn;
+        assert!(
+            (c2.cm - want).abs() <= 1e-12 * want.abs().max(1e-3),
+            "α {a} M{mach} r_n {r}: C_m {} vs {want}",
+            c2.cm
+        );
+    }
+}

@@ -189,6 +189,11 @@
 //!   `Δz/d_n = (x/d_n)(α − (x_cg/d)(q d/U)/g*)`) or `G = g*` as printed
 //!   ([`AlphaDotReading`]).
 //!
+//! At zero rates the surface pressure does not depend on the cg. The integration therefore
+//! takes every moment about the nose tip and keeps the few extra integrals that carry the cg
+//! ([`MomentIntegrals`]: the q̂ term differentiates `C_p` in `sin δ`, whose q̂ factor is the
+//! lever arm); [`coefficients`] moves them to the cg, and a table of them serves every cg.
+//!
 //! # Quadrature
 //! * Meridian: the cap is integrated in its polar angle η (`s = r_n(1 − cos η)`,
 //!   `r = r_n sin η`, `ds = r_n dη`), which is regular at the tip; cones and cylinders in panels
@@ -587,7 +592,9 @@ struct Ctx {
     ca: D,
     saw: D,
     caw: D,
-    qhat: D,
+    /// Pitch rate q̂ = q d/V of the element velocities (the q̂-derivative is taken through
+    /// `sin δ`, see [`element_cp`]).
+    qhat: f64,
     /// Free-stream Mach number and γ of the small-slope correction (None: off).
     small_slope: Option<(f64, f64)>,
 }
@@ -701,7 +708,7 @@ impl Ctx {
             ca: D::new(c, [-s, 0.0, 0.0]),
             saw: D::new(s, [c, 0.0, c]),
             caw: D::new(c, [-s, 0.0, -s]),
-            qhat: D::new(q_hat, [0.0, 1.0, 0.0]),
+            qhat: q_hat,
             small_slope: match opts.small_slope {
                 SmallSlopeCorrection::None => None,
                 SmallSlopeCorrection::TangentWedge => Some((mach, gamma)),
@@ -738,11 +745,16 @@ impl Station {
     }
 }
 
-/// Element pressure: returns C_p and g* (1 where the embedded model is not used).
+/// Element pressure: returns C_p and g* (1 where the embedded model is not used). The
+/// component `d[Q]` of C_p is `∂C_p/∂ sin δ` (the q̂ seed of `sin δ` is 1): q̂ enters the
+/// pressure only through `sin δ`, linearly with the factor `sin φ × lever / d`, so the caller
+/// gets `∂C_p/∂q̂` about any cg by multiplying with that factor ([`MomentIntegrals`]).
 #[inline]
 fn element_cp(ctx: &Ctx, st: &Station, u: f64, cos2: f64) -> (D, f64) {
     let lever = st.lever(ctx);
-    let sin_delta = ctx.ca * st.nx + ctx.sa * (st.nr * u) + ctx.qhat * (u * lever / ctx.d);
+    let sin_delta = ctx.ca * st.nx
+        + ctx.sa * (st.nr * u)
+        + D::new(ctx.qhat * (u * lever / ctx.d), [0.0, 1.0, 0.0]);
     let imp = sin_delta.pos();
     let newt = imp.sq() * ctx.cpmax;
     match st.kind {
@@ -798,14 +810,27 @@ fn element_cp(ctx: &Ctx, st: &Station, u: f64, cos2: f64) -> (D, f64) {
     }
 }
 
-/// Accumulated integrals.
+/// Accumulated integrals (unnormalised; `w` is the surface weight, `u = sin φ`, `ℓ₀` the lever
+/// arm about the nose tip `s n_r + r n_x`, `P = ∂C_p/∂ sin δ`, `G C_pW` the α̇ time-lag factor
+/// of the element).
 #[derive(Debug, Clone, Copy, Default)]
 struct Acc {
-    ca: D,
-    cn: D,
-    cm: D,
-    cn_ad: f64,
-    cm_ad: f64,
+    /// ∑ C_p w n_x.
+    ca: f64,
+    /// ∑ C_p w n_r u and its α-derivative.
+    cn: f64,
+    cn_a: f64,
+    /// −∑ C_p w u ℓ₀ (the pitching moment about the nose tip) and its α-derivative.
+    cm0: f64,
+    cm0_a: f64,
+    /// ∑ P w u² ℓ₀², ∑ P w u² ℓ₀ n_r and ∑ P w u² n_r²: `C_mq` is quadratic in s_cg, and
+    /// `C_Nq` linear (from the last two).
+    mq0: f64,
+    mq1: f64,
+    mq2: f64,
+    /// ∑ G C_pW w n_r u and ∑ G C_pW w u ℓ₀ (the α̇ terms carry one more factor s_cg).
+    na: f64,
+    ma0: f64,
 }
 
 /// Roots of `a u² + b u + c = 0` in (−1, 1), pushed to `out`.
@@ -836,8 +861,7 @@ fn cgamma_switch() -> f64 {
 
 /// Local Mach number × sin δ (argument of C_γ) in plain f64, for locating the C_γ switch.
 fn cgamma_argument(ctx: &Ctx, e: &Embedded, st: &Station, u: f64) -> f64 {
-    let sin_delta =
-        ctx.ca.v * st.nx + ctx.sa.v * st.nr * u + ctx.qhat.v * u * st.lever(ctx) / ctx.d;
+    let sin_delta = ctx.ca.v * st.nx + ctx.sa.v * st.nr * u + ctx.qhat * u * st.lever(ctx) / ctx.d;
     if e.sharp {
         return e.mach * sin_delta;
     }
@@ -868,7 +892,7 @@ fn cgamma_breakpoints(ctx: &Ctx, st: &Station, brk: &mut Vec<f64>) {
     for k in 0..n0 - 1 {
         let (ua, ub) = (brk[k], brk[k + 1]);
         let lever = st.lever(ctx);
-        let sd = |u: f64| ctx.ca.v * st.nx + ctx.sa.v * st.nr * u + ctx.qhat.v * u * lever / ctx.d;
+        let sd = |u: f64| ctx.ca.v * st.nx + ctx.sa.v * st.nr * u + ctx.qhat * u * lever / ctx.d;
         let (sa, sb) = (sd(ua), sd(ub));
         let (smin, smax) = (sa.min(sb), sa.max(sb));
         if smax * m_hi <= x0 || smin * m_lo >= x0 {
@@ -907,9 +931,10 @@ fn integrate_ring(
     brk.push(-1.0);
     brk.push(1.0);
     let lever = st.lever(ctx);
+    let lever0 = st.s * st.nr + st.r * st.nx;
     // Shadow boundary: sin δ = A + B u.
     let a = ctx.ca.v * st.nx;
-    let b = ctx.sa.v * st.nr + ctx.qhat.v * lever / ctx.d;
+    let b = ctx.sa.v * st.nr + ctx.qhat * lever / ctx.d;
     push_roots(0.0, b, a, brk);
     if st.kind == Kind::Lateral {
         if let Some(e) = ctx.emb.as_ref().filter(|e| !e.sharp) {
@@ -955,10 +980,20 @@ fn integrate_ring(
             let (cp, gstar) = element_cp(ctx, st, u, cphi * cphi);
             let wx = w * st.nx;
             let wn = w * st.nr * u;
-            let wmo = -w * u * lever;
-            acc.ca = acc.ca + cp * wx;
-            acc.cn = acc.cn + cp * wn;
-            acc.cm = acc.cm + cp * wmo;
+            let wu = w * u;
+            let wm0 = -wu * lever0;
+            acc.ca += cp.v * wx;
+            acc.cn += cp.v * wn;
+            acc.cn_a += cp.d[A] * wn;
+            acc.cm0 += cp.v * wm0;
+            acc.cm0_a += cp.d[A] * wm0;
+            let p = cp.d[Q];
+            if p != 0.0 {
+                let pwu2 = p * wu * u;
+                acc.mq0 += pwu2 * lever0 * lever0;
+                acc.mq1 += pwu2 * lever0 * st.nr;
+                acc.mq2 += pwu2 * st.nr * st.nr;
+            }
             if cp.d[W] != 0.0 {
                 if let Some(e) = ctx.emb.as_ref() {
                     let g = if e.lag_reciprocal {
@@ -966,9 +1001,9 @@ fn integrate_ring(
                     } else {
                         gstar
                     };
-                    let dcp = -(ctx.s_cg / ctx.d) * g * cp.d[W];
-                    acc.cn_ad += dcp * wn;
-                    acc.cm_ad += dcp * wmo;
+                    let gw = g * cp.d[W];
+                    acc.na += gw * wn;
+                    acc.ma0 += gw * wu * lever0;
                 }
             }
         }
@@ -1055,7 +1090,7 @@ fn integrate(
     alpha_t: f64,
     q_hat: f64,
     opts: &NewtonianOptions,
-) -> (Acc, Ctx) {
+) -> (MomentIntegrals, Ctx) {
     let ctx = Ctx::new(body, s_cg_m, flow, alpha_t, q_hat, opts);
     let grid = &opts.grid;
     let mut acc = Acc::default();
@@ -1182,12 +1217,81 @@ fn integrate(
     let sref = 0.25 * PI * ctx.d * ctx.d;
     let inv_s = 1.0 / sref;
     let inv_sd = inv_s / ctx.d;
-    acc.ca = acc.ca * inv_s;
-    acc.cn = acc.cn * inv_s;
-    acc.cm = acc.cm * inv_sd;
-    acc.cn_ad *= inv_s;
-    acc.cm_ad *= inv_sd;
-    (acc, ctx)
+    let integrals = MomentIntegrals {
+        ca: acc.ca * inv_s,
+        cn: acc.cn * inv_s,
+        cn_alpha: acc.cn_a * inv_s,
+        cm_nose: acc.cm0 * inv_sd,
+        cm_alpha_nose: acc.cm0_a * inv_sd,
+        cn_q_nose: acc.mq1 * inv_sd,
+        cm_q_nose: -acc.mq0 * inv_sd / ctx.d,
+        q_transfer: acc.mq2 * inv_s,
+        cn_alphadot_per_cg: -acc.na * inv_s,
+        cm_alphadot_per_cg_nose: acc.ma0 * inv_sd,
+    };
+    (integrals, ctx)
+}
+
+/// The coefficients of one surface integration with every moment taken about the nose tip
+/// (s = 0), and the integrals that move them to any cg: [`MomentIntegrals::about`]. At zero
+/// rates nothing in the surface pressure depends on the cg, which enters the coefficients only
+/// through the lever arm `ℓ = ℓ₀ − s_cg n_r` (`ℓ₀ = s n_r + r n_x`) of the moment weight, of the
+/// q̂ term of `sin δ` and of the α̇ lag (module docs). With `σ = s_cg/d`:
+/// ```text
+/// C_m   = C_m,0 + σ C_N                  C_mα = C_mα,0 + σ C_Nα
+/// C_Nq  = C_Nq,0 − σ K                   C_mq = C_mq,0 + 2σ C_Nq,0 − σ² K
+/// C_Nα̇ = σ N₁                           C_mα̇ = σ (M₁ + σ N₁)
+/// ```
+/// where `,0` denotes the value for a cg at the nose tip, `K = (1/S) ∮ ∂C_p/∂sin δ · sin²φ n_r²
+/// dS` and `N₁`, `M₁` are the α̇ force and moment about the nose per unit σ. A table of these
+/// integrals serves every cg of one geometry ([`crate::aero::surface::MomentTable`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MomentIntegrals {
+    /// C_A.
+    pub ca: f64,
+    /// C_N.
+    pub cn: f64,
+    /// ∂C_N/∂α_t, per rad.
+    pub cn_alpha: f64,
+    /// C_m about the nose tip, positive nose-up.
+    pub cm_nose: f64,
+    /// ∂C_m/∂α_t about the nose tip, per rad.
+    pub cm_alpha_nose: f64,
+    /// ∂C_N/∂q̂ for a pitch rate about the nose tip.
+    pub cn_q_nose: f64,
+    /// ∂C_m/∂q̂ about the nose tip.
+    pub cm_q_nose: f64,
+    /// `K`: `−∂C_Nq/∂σ`.
+    pub q_transfer: f64,
+    /// `N₁ = C_Nα̇/σ` (the α̇ lag is proportional to the cg distance).
+    pub cn_alphadot_per_cg: f64,
+    /// `M₁`: the α̇ moment about the nose tip per unit σ.
+    pub cm_alphadot_per_cg_nose: f64,
+}
+
+impl MomentIntegrals {
+    /// The coefficients about a cg `s_cg_m` (m behind the nose tip) for a body of reference
+    /// diameter `diameter_m` (m).
+    pub fn about(&self, s_cg_m: f64, diameter_m: f64) -> Coefficients {
+        let sg = s_cg_m / diameter_m;
+        let (cn, cn_a) = (self.cn, self.cn_alpha);
+        let cm = self.cm_nose + sg * cn;
+        let cm_a = self.cm_alpha_nose + sg * cn_a;
+        let x_cp_m = centre_of_pressure_m(s_cg_m, diameter_m, cn, cm, cn_a, cm_a);
+        let cn_ad = sg * self.cn_alphadot_per_cg;
+        Coefficients {
+            ca: self.ca,
+            cn,
+            cm,
+            cn_alpha: cn_a,
+            cm_alpha: cm_a,
+            cn_q: self.cn_q_nose - sg * self.q_transfer,
+            cm_q: self.cm_q_nose + sg * (2.0 * self.cn_q_nose - sg * self.q_transfer),
+            cn_alphadot: cn_ad,
+            cm_alphadot: sg * self.cm_alphadot_per_cg_nose + sg * cn_ad,
+            x_cp_m,
+        }
+    }
 }
 
 fn valid_body(body: &BodyShape) -> bool {
@@ -1299,11 +1403,11 @@ pub fn static_loads(
     if !valid_body(body) {
         return StaticLoads::default();
     }
-    let (acc, _) = integrate(body, s_cg_m, flow, alpha_t, q_hat, opts);
+    let (m, ctx) = integrate(body, s_cg_m, flow, alpha_t, q_hat, opts);
     StaticLoads {
-        ca: acc.ca.v,
-        cn: acc.cn.v,
-        cm: acc.cm.v,
+        ca: m.ca,
+        cn: m.cn,
+        cm: m.cm_nose + ctx.s_cg / ctx.d * m.cn,
     }
 }
 
@@ -1319,27 +1423,42 @@ pub fn coefficients(
     if !valid_body(body) {
         return Coefficients::default();
     }
-    let (acc, ctx) = integrate(body, s_cg_m, flow, alpha_t, 0.0, opts);
-    let (cn, cm) = (acc.cn.v, acc.cm.v);
-    let x_cp_m = if cn.abs() > 1e-10 {
-        ctx.s_cg - cm * ctx.d / cn
-    } else if acc.cn.d[A].abs() > 1e-10 {
-        ctx.s_cg - acc.cm.d[A] * ctx.d / acc.cn.d[A]
+    moment_integrals(body, flow, alpha_t, opts).about(finite_or(s_cg_m, 0.0), body.diameter_m)
+}
+
+/// Centre of pressure, m behind the nose tip, of `C_N`, `C_m` about a cg `s_cg_m` (m behind the
+/// tip) with reference length `diameter_m`: `s_cg − C_m d/C_N`, at `C_N = 0` the limit
+/// `s_cg − C_mα d/C_Nα`, and the cg itself when both vanish.
+pub fn centre_of_pressure_m(
+    s_cg_m: f64,
+    diameter_m: f64,
+    cn: f64,
+    cm: f64,
+    cn_alpha: f64,
+    cm_alpha: f64,
+) -> f64 {
+    if cn.abs() > 1e-10 {
+        s_cg_m - cm * diameter_m / cn
+    } else if cn_alpha.abs() > 1e-10 {
+        s_cg_m - cm_alpha * diameter_m / cn_alpha
     } else {
-        ctx.s_cg
-    };
-    Coefficients {
-        ca: acc.ca.v,
-        cn,
-        cm,
-        cn_alpha: acc.cn.d[A],
-        cm_alpha: acc.cm.d[A],
-        cn_q: acc.cn.d[Q],
-        cm_q: acc.cm.d[Q],
-        cn_alphadot: acc.cn_ad,
-        cm_alphadot: acc.cm_ad,
-        x_cp_m,
+        s_cg_m
     }
+}
+
+/// The integrals of [`coefficients`] with the moments about the nose tip, from which
+/// [`MomentIntegrals::about`] gives the coefficients about any cg (the same values as
+/// `coefficients` to rounding). Zero for an invalid body.
+pub fn moment_integrals(
+    body: &BodyShape,
+    flow: &FlowCondition,
+    alpha_t: f64,
+    opts: &NewtonianOptions,
+) -> MomentIntegrals {
+    if !valid_body(body) {
+        return MomentIntegrals::default();
+    }
+    integrate(body, 0.0, flow, alpha_t, 0.0, opts).0
 }
 
 /// `C_pmax` used by the options at this flow condition.

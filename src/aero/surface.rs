@@ -29,7 +29,11 @@
 //! the recession, and the cylinder, boattail and flare keep their shape ([`BodyShape::blunted`]).
 //! A body with a boattail or flare gets finer α and Mach nodes ([`alpha_axis_for`],
 //! [`mach_axis_for`]). The table is keyed on the whole geometry (every segment) and the options
-//! ([`TableKey`]), so a different boattail or flare builds a new table.
+//! ([`TableKey`]), so a different boattail or flare builds a new table. It is made in two stages:
+//! the surface integrals with the moments about the nose tip at every node ([`MomentTable`],
+//! which does not depend on the cg), then the coefficients about the cg
+//! ([`PressureTable::from_moments`], a few flops per node), so a new cg of a known geometry
+//! costs about a millisecond ([`super::shared_tables`]).
 //!
 //! # Every Mach number (`aero.low_mach.*`)
 //! With a low-speed model ([`SurfaceModel::with_low_mach`], [`super::low_mach`]) the pressure and
@@ -58,8 +62,11 @@ use super::low_mach::LowMachModel;
 use super::magnus::{
     ablation_side_force, magnus, magnus_range, spin_parameter, MagnusCondition, MagnusOptions,
 };
-use super::newtonian::{coefficients, Coefficients, FlowCondition, NewtonianOptions};
-use super::table::{Axis, CoefficientTable, Parity};
+use super::newtonian::{
+    centre_of_pressure_m, coefficients, moment_integrals, Coefficients, FlowCondition,
+    MomentIntegrals, NewtonianOptions,
+};
+use super::table::{node_values, Axis, CoefficientTable, Parity};
 use super::validity::{AeroDiagnostics, Validity};
 use super::{
     incidence_frame, AeroCoefficients, AeroInput, AeroLoads, AeroModel, LoadParts, Wrench,
@@ -147,13 +154,7 @@ fn pack(c: &Coefficients) -> [f64; K] {
 
 fn unpack(v: &[f64; K], s_cg: f64, d: f64) -> Coefficients {
     let (cn, cm, cn_a, cm_a) = (v[1], v[2], v[3], v[4]);
-    let x_cp_m = if cn.abs() > 1e-10 {
-        s_cg - cm * d / cn
-    } else if cn_a.abs() > 1e-10 {
-        s_cg - cm_a * d / cn_a
-    } else {
-        s_cg
-    };
+    let x_cp_m = centre_of_pressure_m(s_cg, d, cn, cm, cn_a, cm_a);
     Coefficients {
         ca: v[0],
         cn,
@@ -236,6 +237,79 @@ pub struct TableKey {
     pub options: NewtonianOptions,
 }
 
+impl TableKey {
+    /// The key of the table's surface integrals, which do not depend on the cg.
+    pub fn moments(&self) -> MomentKey {
+        MomentKey {
+            body: self.geometry.body.clone(),
+            max_nose_radius_m: self.geometry.max_nose_radius_m,
+            options: self.options,
+        }
+    }
+}
+
+/// Everything that determines a [`MomentTable`]: the body at its initial nose radius, the
+/// largest nose radius covered and the pressure-model options (not the cg).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MomentKey {
+    pub body: BodyShape,
+    /// Largest nose radius covered, m.
+    pub max_nose_radius_m: f64,
+    pub options: NewtonianOptions,
+}
+
+/// The surface integrals of the pressure table with the moments about the nose tip
+/// ([`MomentIntegrals`]), at the nodes of the table's grid: one surface integration per node,
+/// for every cg of the geometry. [`PressureTable::from_moments`] moves them to a cg, which costs
+/// a few flops per node, so a study that varies the cg integrates the surface once.
+#[derive(Debug, Clone)]
+pub struct MomentTable {
+    pub key: MomentKey,
+    alpha: Axis,
+    mach: Axis,
+    nose_radius: Axis,
+    /// Distance the tip has receded at each nose-radius node, m ([`BodyShape::blunted`]).
+    recession_m: Vec<f64>,
+    /// Layout of [`super::table::node_values`].
+    values: Vec<MomentIntegrals>,
+}
+
+impl MomentTable {
+    /// Integrate the surface at every node.
+    pub fn build(key: MomentKey) -> Self {
+        let rn0 = key.body.nose_radius_m;
+        let nose_radius = if key.max_nose_radius_m > rn0 * (1.0 + 1e-12) {
+            Axis::linspace(rn0, key.max_nose_radius_m, 3)
+        } else {
+            Axis::new(vec![rn0])
+        };
+        let bodies: Vec<(BodyShape, f64)> = nose_radius
+            .nodes
+            .iter()
+            .map(|&r| key.body.blunted(r))
+            .collect();
+        let (alpha, mach) = (alpha_axis_for(&key.body), mach_axis_for(&key.body));
+        let opts = key.options;
+        let values = node_values(&alpha, &mach, &nose_radius, |a, m, r| {
+            let i = nose_radius
+                .nodes
+                .iter()
+                .position(|&rr| rr == r)
+                .expect("node radius");
+            let mach = 1.0 / (-m).sqrt();
+            moment_integrals(&bodies[i].0, &FlowCondition::air(mach), a, &opts)
+        });
+        Self {
+            recession_m: bodies.iter().map(|b| b.1).collect(),
+            key,
+            alpha,
+            mach,
+            nose_radius,
+            values,
+        }
+    }
+}
+
 /// The pressure-coefficient table.
 #[derive(Debug, Clone)]
 pub struct PressureTable {
@@ -246,38 +320,39 @@ pub struct PressureTable {
 impl PressureTable {
     /// Build the table (one surface integration per node).
     pub fn build(key: TableKey) -> Self {
+        let moments = MomentTable::build(key.moments());
+        Self::from_moments(key, &moments)
+    }
+
+    /// The table of `moments` about the cg of `key`: at each node the coefficients of
+    /// [`MomentIntegrals::about`] the cg measured from the tip of that node's nose radius
+    /// ([`SurfaceGeometry::body_at`]), then the splines in α.
+    ///
+    /// # Panics
+    /// If `moments` was built for another geometry or other options (`key.moments()`).
+    pub fn from_moments(key: TableKey, moments: &MomentTable) -> Self {
+        assert!(
+            moments.key == key.moments(),
+            "a pressure table needs the moment table of its own geometry and options"
+        );
         let g = &key.geometry;
-        let rn0 = g.nose_radius_m();
-        let r_axis = if g.max_nose_radius_m > rn0 * (1.0 + 1e-12) {
-            Axis::linspace(rn0, g.max_nose_radius_m, 3)
-        } else {
-            Axis::new(vec![rn0])
-        };
-        let mut bodies: Vec<(f64, BodyShape, f64)> = Vec::new();
-        for &r in &r_axis.nodes {
-            let (b, s) = g.body_at(r);
-            bodies.push((r, b, s));
-        }
-        let opts = key.options;
-        let table = CoefficientTable::build(
-            alpha_axis_for(&g.body),
-            mach_axis_for(&g.body),
-            r_axis,
+        let d = g.diameter_m();
+        let per_radius = moments.alpha.len() * moments.mach.len();
+        let values = moments
+            .values
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                let s_cg = g.cg_from_nose_m - moments.recession_m[i / per_radius];
+                pack(&m.about(s_cg, d))
+            })
+            .collect();
+        let table = CoefficientTable::from_values(
+            moments.alpha.clone(),
+            moments.mach.clone(),
+            moments.nose_radius.clone(),
             PARITY,
-            |a, m, r| {
-                let (_, body, s_cg) = bodies
-                    .iter()
-                    .find(|(rr, _, _)| *rr == r)
-                    .expect("node radius");
-                let mach = 1.0 / (-m).sqrt();
-                pack(&coefficients(
-                    body,
-                    *s_cg,
-                    &FlowCondition::air(mach),
-                    a,
-                    &opts,
-                ))
-            },
+            values,
         );
         Self { key, table }
     }

@@ -120,6 +120,62 @@ pub const MAX_BUILD_THREADS: usize = 8;
 /// Fewest nodes a build thread is given (below that the thread costs more than it saves).
 const MIN_NODES_PER_THREAD: usize = 64;
 
+/// `f(alpha, mach, nose_radius)` at every node of the grid, α fastest, then Mach, then nose
+/// radius (index `((ir * n_mach) + im) * n_alpha + ia`). The nodes are shared out in contiguous
+/// blocks over the available cores (`std::thread::available_parallelism`, at most
+/// [`MAX_BUILD_THREADS`]); each value depends on its node only, so the values are the same, bit
+/// for bit, whatever the number of threads.
+pub fn node_values<T: Send>(
+    alpha: &Axis,
+    mach: &Axis,
+    nose_radius: &Axis,
+    f: impl Fn(f64, f64, f64) -> T + Sync,
+) -> Vec<T> {
+    let (na, nm, nr) = (alpha.len(), mach.len(), nose_radius.len());
+    let n = na * nm * nr;
+    // Node i: α index i % na, Mach index (i / na) % nm, radius index i / (na nm).
+    let node = |i: usize| {
+        (
+            alpha.nodes[i % na],
+            mach.nodes[(i / na) % nm],
+            nose_radius.nodes[i / (na * nm)],
+        )
+    };
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |p| p.get())
+        .clamp(1, MAX_BUILD_THREADS)
+        .min(n.div_ceil(MIN_NODES_PER_THREAD).max(1));
+    let eval = |i: usize| {
+        let (a, m, r) = node(i);
+        f(a, m, r)
+    };
+    if threads <= 1 {
+        return (0..n).map(eval).collect();
+    }
+    let block = n.div_ceil(threads);
+    let eval = &eval;
+    std::thread::scope(|scope| {
+        let parts: Vec<_> = (0..n)
+            .step_by(block)
+            .map(|start| {
+                scope.spawn(move || {
+                    (start..(start + block).min(n))
+                        .map(eval)
+                        .collect::<Vec<T>>()
+                })
+            })
+            .collect();
+        parts
+            .into_iter()
+            .flat_map(|p| {
+                p.join()
+                    .unwrap_or_else(|e| std::panic::resume_unwind(e))
+                    .into_iter()
+            })
+            .collect::<Vec<T>>()
+    })
+}
+
 /// A table of `K` coefficients on (α_t, Mach, nose radius).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoefficientTable<const K: usize> {
@@ -133,10 +189,8 @@ pub struct CoefficientTable<const K: usize> {
 }
 
 impl<const K: usize> CoefficientTable<K> {
-    /// Build by evaluating `f(alpha, mach, nose_radius)` at every node. The nodes are shared out
-    /// in contiguous blocks over the available cores (`std::thread::available_parallelism`, at
-    /// most [`MAX_BUILD_THREADS`]); each value depends on its node only, so the table is the
-    /// same, bit for bit, whatever the number of threads.
+    /// Build by evaluating `f(alpha, mach, nose_radius)` at every node ([`node_values`]: in
+    /// parallel, and the same bit for bit whatever the number of threads).
     pub fn build(
         alpha: Axis,
         mach: Axis,
@@ -144,40 +198,23 @@ impl<const K: usize> CoefficientTable<K> {
         parity: [Parity; K],
         f: impl Fn(f64, f64, f64) -> [f64; K] + Sync,
     ) -> Self {
+        let values = node_values(&alpha, &mach, &nose_radius, f);
+        Self::from_values(alpha, mach, nose_radius, parity, values)
+    }
+
+    /// The table of the node values `values` (layout of [`node_values`]).
+    ///
+    /// # Panics
+    /// If `values` does not hold one entry per node.
+    pub fn from_values(
+        alpha: Axis,
+        mach: Axis,
+        nose_radius: Axis,
+        parity: [Parity; K],
+        values: Vec<[f64; K]>,
+    ) -> Self {
         let (na, nm, nr) = (alpha.len(), mach.len(), nose_radius.len());
-        let n = na * nm * nr;
-        // Node i: α index i % na, Mach index (i / na) % nm, radius index i / (na nm).
-        let node = |i: usize| {
-            (
-                alpha.nodes[i % na],
-                mach.nodes[(i / na) % nm],
-                nose_radius.nodes[i / (na * nm)],
-            )
-        };
-        let threads = std::thread::available_parallelism()
-            .map_or(1, |p| p.get())
-            .clamp(1, MAX_BUILD_THREADS)
-            .min(n.div_ceil(MIN_NODES_PER_THREAD).max(1));
-        let mut values = vec![[0.0; K]; n];
-        if threads <= 1 {
-            for (i, v) in values.iter_mut().enumerate() {
-                let (a, m, r) = node(i);
-                *v = f(a, m, r);
-            }
-        } else {
-            let block = n.div_ceil(threads);
-            let (f, node) = (&f, &node);
-            std::thread::scope(|scope| {
-                for (b, chunk) in values.chunks_mut(block).enumerate() {
-                    scope.spawn(move || {
-                        for (j, v) in chunk.iter_mut().enumerate() {
-                            let (a, m, r) = node(b * block + j);
-                            *v = f(a, m, r);
-                        }
-                    });
-                }
-            });
-        }
+        assert_eq!(values.len(), na * nm * nr, "one value per table node");
         let mut second = vec![[0.0; K]; values.len()];
         for line in 0..nm * nr {
             let base = line * na;
