@@ -798,7 +798,7 @@ fn element_cp(ctx: &Ctx, st: &Station, u: f64, cos2: f64) -> (D, f64) {
                 (D::constant(cp0), fstar, gstar)
             };
             let cpe = if imp.v > 0.0 {
-                let mloc = gstar.powf(e.g_exp) / fstar.powf(e.f_exp) * e.mach;
+                let mloc = power_ratio(gstar, e.g_exp, fstar, e.f_exp) * e.mach;
                 let cg = c_gamma(mloc * imp);
                 cp0 + cg * newt * fstar
             } else {
@@ -875,7 +875,26 @@ fn cgamma_argument(ctx: &Ctx, e: &Embedded, st: &Station, u: f64) -> f64 {
     let sqrt_chi = (r2.max(0.0).sqrt() - 0.5).max(0.0) / rsh;
     let fstar = (e.f0 + 2.75 * sqrt_chi * sqrt_chi).min(1.0);
     let gstar = (e.g0 + 0.6 * sqrt_chi).min(1.0);
-    e.mach * gstar.powf(e.g_exp) / fstar.powf(e.f_exp) * sin_delta
+    e.mach * power_ratio_f64(gstar, e.g_exp, fstar, e.f_exp) * sin_delta
+}
+
+/// `g^a / f^b` for `g, f > 0` (the local Mach number factor of 4.1.1.5 with f*, g*) from two
+/// `ln` and one `exp` instead of two `pow`; exactly 1 where both are clamped at 1.
+#[inline]
+fn power_ratio_f64(g: f64, a: f64, f: f64, b: f64) -> f64 {
+    if g == 1.0 && f == 1.0 {
+        1.0
+    } else {
+        (a * g.ln() - b * f.ln()).exp()
+    }
+}
+
+/// [`power_ratio_f64`] with its derivatives: `y (a g'/g − b f'/f)`.
+#[inline]
+fn power_ratio(g: D, a: f64, f: D, b: f64) -> D {
+    let y = power_ratio_f64(g.v, a, f.v, b);
+    let (kg, kf) = (y * a / g.v, y * b / f.v);
+    D::new(y, std::array::from_fn(|i| kg * g.d[i] - kf * f.d[i]))
 }
 
 /// Adds the points (in u = sin φ) where `M sin δ` crosses the C_γ switch, so that the kink of
@@ -1506,6 +1525,36 @@ mod tests {
         // Continuous at M = 1 (normal shock vanishes) and → 1 for M → 0 (incompressible).
         assert!((cpmax_rayleigh(1.0 - 1e-9, 1.4) - cpmax_rayleigh(1.0 + 1e-9, 1.4)).abs() < 1e-6);
         assert!((cpmax_rayleigh(1e-3, 1.4) - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn power_ratio_is_the_quotient_of_the_powers() {
+        // Reference: f64::powf (value, 4e-15 relative over the range of f*, g* ∈ [0.17, 1] and
+        // the exponents γ, γ + 2, (γ − 1)/2 of the options) and central differences of that
+        // quotient for the derivatives (h = 1e-6: truncation ≈ 1e-12, rounding ≈ 1e-10).
+        let q = |g: f64, a: f64, f: f64, b: f64| g.powf(a) / f.powf(b);
+        for (a, b) in [(1.4, 0.2), (3.4, 0.2), (1.2, 0.1)] {
+            for g in [0.2, 0.55, 0.93, 1.0] {
+                for f in [0.17, 0.6, 0.999, 1.0] {
+                    let gd = D::new(g, [1.0, 0.0, 0.3]);
+                    let fd = D::new(f, [0.0, 1.0, -0.7]);
+                    let y = power_ratio(gd, a, fd, b);
+                    let want = q(g, a, f, b);
+                    assert!(
+                        (y.v - want).abs() <= 4e-15 * want,
+                        "{g} {f}: {} vs {want}",
+                        y.v
+                    );
+                    let h = 1e-6;
+                    let dg = (q(g + h, a, f, b) - q(g - h, a, f, b)) / (2.0 * h);
+                    let df = (q(g, a, f + h, b) - q(g, a, f - h, b)) / (2.0 * h);
+                    for (i, want) in [dg, df, 0.3 * dg - 0.7 * df].into_iter().enumerate() {
+                        assert!((y.d[i] - want).abs() < 1e-8 * want.abs().max(1.0), "{i}");
+                    }
+                }
+            }
+        }
+        assert_eq!(power_ratio_f64(1.0, 1.4, 1.0, 0.2), 1.0);
     }
 
     #[test]
