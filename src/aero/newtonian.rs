@@ -741,7 +741,13 @@ impl Station {
     /// Lever arm `(s − s_cg) n_r + r n_x`; the moment weight is `sin φ × lever`.
     #[inline]
     fn lever(&self, ctx: &Ctx) -> f64 {
-        (self.s - ctx.s_cg) * self.nr + self.r * self.nx
+        self.lever_about(ctx.s_cg)
+    }
+
+    /// Lever arm about a point `s_ref` m behind the nose tip: `(s − s_ref) n_r + r n_x`.
+    #[inline]
+    fn lever_about(&self, s_ref: f64) -> f64 {
+        (self.s - s_ref) * self.nr + self.r * self.nx
     }
 }
 
@@ -950,7 +956,7 @@ fn integrate_ring(
     brk.push(-1.0);
     brk.push(1.0);
     let lever = st.lever(ctx);
-    let lever0 = st.s * st.nr + st.r * st.nx;
+    let lever0 = st.lever_about(0.0);
     // Shadow boundary: sin δ = A + B u.
     let a = ctx.ca.v * st.nx;
     let b = ctx.sa.v * st.nr + ctx.qhat * lever / ctx.d;
